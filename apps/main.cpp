@@ -1,0 +1,49 @@
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
+#include "scoretrack/core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"scoretrack: fast nuScenes-style 3D multi-object tracking and its evaluation"};
+  app.require_subcommand(1);
+  bool verbose = false;
+  bool quiet = false;
+  app.add_flag("-v,--verbose", verbose, "Debug logging")->configurable(false);
+  app.add_flag("-q,--quiet", quiet, "Only warnings and errors")->configurable(false);
+  app.set_version_flag("--version-info", "scoretrack 0.1.0");
+
+  scoretrack::app::add_track_command(app);
+  scoretrack::app::add_eval_command(app);
+  scoretrack::app::add_simulate_command(app);
+  scoretrack::app::add_sweep_command(app);
+  scoretrack::app::add_persist_command(app);
+
+  // Logging goes to stderr so that stdout stays usable for tables and --dump-config.
+  auto logger = spdlog::stderr_color_mt("scoretrack");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("%^[%l]%$ %v");
+  app.parse_complete_callback([&] {
+    spdlog::set_level(verbose ? spdlog::level::debug : quiet ? spdlog::level::warn : spdlog::level::info);
+  });
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const scoretrack::InputError& e) {
+    spdlog::error("{}", e.what());
+    return 3;
+  } catch (const scoretrack::ConfigError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}

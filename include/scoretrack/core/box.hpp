@@ -1,0 +1,23 @@
+#pragma once
+// A 3-D box as the nuScenes submissions carry it (global frame, metres; size is w, l, h; rotation is a
+// unit quaternion w, x, y, z; velocity vx, vy in m/s).
+#include <array>
+
+#include "scoretrack/core/classes.hpp"
+
+namespace scoretrack {
+
+using Vec2 = std::array<double, 2>;
+using Vec3 = std::array<double, 3>;
+using Quat = std::array<double, 4>;
+
+struct Box {
+  Vec3 translation{};
+  Vec3 size{};
+  Quat rotation{1.0, 0.0, 0.0, 0.0};
+  Vec2 velocity{};
+  ObjectClass name = ObjectClass::car;
+  double score = 0.0;
+};
+
+}  // namespace scoretrack

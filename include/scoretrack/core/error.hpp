@@ -1,0 +1,27 @@
+#pragma once
+// Library errors: thrown with enough context (file, sample token, box index or byte offset) that the
+// one-line message printed by the CLI is actionable on its own.
+#include <stdexcept>
+#include <string>
+
+namespace scoretrack {
+
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Bad input data: the message names the file and the place inside it.
+class InputError : public Error {
+ public:
+  InputError(const std::string& file, const std::string& place, const std::string& what)
+      : Error(file + (place.empty() ? "" : ": " + place) + ": " + what) {}
+};
+
+// Invalid parameters (config files, flags, grids).
+class ConfigError : public Error {
+ public:
+  using Error::Error;
+};
+
+}  // namespace scoretrack

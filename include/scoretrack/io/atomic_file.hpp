@@ -1,0 +1,35 @@
+#pragma once
+// An output file that appears under its final name only when complete: bytes go to a temporary file
+// in the same directory, commit() renames it into place, and destruction without commit() removes it.
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace scoretrack::io {
+
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path target);
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  AtomicFile(AtomicFile&& other) noexcept;
+  AtomicFile& operator=(AtomicFile&&) = delete;
+  ~AtomicFile();
+
+  void write(std::string_view bytes);
+  void commit();
+
+  const std::filesystem::path& target() const { return target_; }
+  const std::filesystem::path& temp_path() const { return temp_; }
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path temp_;
+  int fd_ = -1;
+  bool committed_ = false;
+};
+
+// Writes a whole small file atomically.
+void write_file_atomically(const std::filesystem::path& target, std::string_view bytes);
+
+}  // namespace scoretrack::io

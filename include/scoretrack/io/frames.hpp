@@ -1,0 +1,27 @@
+#pragma once
+// The frame order a tracker runs in: samples grouped into scenes, in time order within each scene.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace scoretrack::io {
+
+struct Frame {
+  std::string token;
+  double timestamp = 0.0;  // seconds (DB microseconds x 1e-6, as CenterPoint's frames_meta.json)
+  bool first = false;      // first sample of its scene: the tracker resets here
+};
+
+// CenterPoint's frames_meta.json: {"frames": [{"token", "timestamp", "first"}]}. Validates types, unique
+// tokens, a first frame at the start, and strictly increasing timestamps inside a scene.
+std::vector<Frame> read_frames_meta(const std::filesystem::path& path);
+
+// Frame order from the nuScenes tables of DATAROOT/VERSION (scene.json, sample.json): for each of the
+// given scenes in the order given, its samples from first_sample_token along `next`.
+std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, const std::string& version,
+                                      const std::vector<std::string>& scene_names);
+
+// The checks read_frames_meta applies, for frame lists from any source; throws InputError naming `source`.
+void validate_frames(const std::vector<Frame>& frames, const std::string& source);
+
+}  // namespace scoretrack::io

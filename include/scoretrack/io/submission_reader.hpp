@@ -1,0 +1,77 @@
+#pragma once
+// Streaming reader for nuScenes submission files ({"meta": {...}, "results": {token: [box, ...]}}),
+// detection or tracking flavour. Files reach gigabytes, so the reader never builds a DOM of the whole
+// file: construction scans it once in fixed-size blocks to index every sample's byte range, and read()
+// parses one sample's slice with simdjson in a reused padded buffer.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scoretrack/core/box.hpp"
+
+namespace scoretrack::io {
+
+enum class SubmissionKind { detection, tracking };
+
+struct SubmissionBox : Box {
+  // Tracking submissions only; points into the reader's buffer, valid until the next read().
+  std::string_view tracking_id;
+};
+
+struct SampleSlice {
+  std::string token;
+  std::uint64_t offset = 0;  // byte offset of the '[' of the sample's box array
+  std::uint64_t length = 0;  // bytes up to and including the matching ']'
+};
+
+struct SubmissionReaderOptions {
+  SubmissionKind kind = SubmissionKind::detection;
+  // Quaternions whose norm differs from 1 by more than this are an error; smaller deviations (CenterPoint
+  // writes slightly unnormalised ones) are normalised. A negative value disables check and normalisation.
+  double rotation_norm_tolerance = 1e-2;
+  // Velocity NaN cannot be expressed in standard JSON; the flag exists for a lenient future reader.
+  std::size_t block_size = 16u << 20;
+};
+
+class SubmissionReader {
+ public:
+  // Scans the file; throws InputError (file, byte offset) for malformed structure, a missing "results"
+  // object, duplicate sample tokens or an empty file.
+  explicit SubmissionReader(std::filesystem::path path, SubmissionReaderOptions options = {});
+  SubmissionReader(const SubmissionReader&) = delete;
+  SubmissionReader& operator=(const SubmissionReader&) = delete;
+  SubmissionReader(SubmissionReader&&) noexcept;
+  SubmissionReader& operator=(SubmissionReader&&) noexcept;
+  ~SubmissionReader();
+
+  const std::filesystem::path& path() const { return path_; }
+  std::uint64_t file_size() const { return file_size_; }
+
+  // Samples in file order.
+  const std::vector<SampleSlice>& samples() const { return samples_; }
+  const SampleSlice* find(std::string_view token) const;
+
+  // The raw JSON text of "meta", if present.
+  const std::optional<std::string>& meta_json() const { return meta_json_; }
+
+  // Parses and validates one sample's boxes (required fields, types, class names, NaN/inf, sizes,
+  // rotation norm). Errors name the file, the sample token and the box index. The returned boxes stay
+  // valid until the next call.
+  std::span<const SubmissionBox> read(const SampleSlice& sample);
+
+ private:
+  struct Impl;
+  std::filesystem::path path_;
+  SubmissionReaderOptions options_;
+  std::uint64_t file_size_ = 0;
+  std::vector<SampleSlice> samples_;
+  std::optional<std::string> meta_json_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace scoretrack::io
