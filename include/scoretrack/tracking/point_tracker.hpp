@@ -1,0 +1,65 @@
+#pragma once
+// The centre-point tracker of CenterPoint with the tracklet lifecycle of CBMOT: detections are moved back
+// by velocity x lag and associated to tracklets by centre distance within per-class gates; matched
+// tracklets take the new box, coasting ones move forward at constant velocity. Which tracklets live and
+// which are written is decided by the count or score lifecycle (TrackerConfig).
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "scoretrack/core/box.hpp"
+#include "scoretrack/tracking/association.hpp"
+#include "scoretrack/tracking/tracker_config.hpp"
+
+namespace scoretrack::tracking {
+
+struct Tracklet {
+  Box box;    // the last matched detection; box.score is the tracklet's (refined) score
+  Vec2 ct{};  // centre used for association; moves while coasting, unlike box.translation
+  Vec2 back{};  // -velocity x lag of the frame it was last matched in
+  std::uint64_t id = 0;
+  int age = 1;     // 1 when matched this frame, +1 per missed frame
+  int active = 0;  // consecutive frames in which it was matched (or activated while coasting)
+};
+
+struct TrackOutput {
+  Box box;  // box.score is the tracking_score to write
+  std::uint64_t id = 0;
+};
+
+class PointTracker {
+ public:
+  explicit PointTracker(TrackerConfig config);
+
+  // Start of a scene: all tracklets are forgotten. Ids keep counting so they are unique in a file.
+  void reset() { tracks_.clear(); }
+
+  // Processes one frame (lag in seconds since the previous frame of the scene) and returns the boxes
+  // to write, in the reference order: matched, newborn, then activated coasting tracklets. The result
+  // is valid until the next call.
+  const std::vector<TrackOutput>& step(std::span<const Box> detections, double lag);
+
+  const std::vector<Tracklet>& tracklets() const { return tracks_; }
+  const TrackerConfig& config() const { return config_; }
+
+ private:
+  Tracklet birth(const Box& det, double lag) const;
+  void associate_all();
+  void emit();
+
+  TrackerConfig config_;
+  std::unique_ptr<Associator> associator_;
+  std::uint64_t next_id_ = 0;
+  std::vector<Tracklet> tracks_;
+  // Per-frame scratch, kept to reuse its memory.
+  std::vector<Tracklet> candidates_;
+  std::vector<Tracklet> next_;
+  std::vector<Match> matches_;
+  std::vector<TrackOutput> out_;
+  std::vector<int> class_dets_, class_tracks_;
+  std::vector<Point2f> det_points_, track_points_;
+  std::vector<unsigned char> det_matched_, track_matched_;
+};
+
+}  // namespace scoretrack::tracking

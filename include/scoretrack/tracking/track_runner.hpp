@@ -1,0 +1,53 @@
+#pragma once
+// The frame loop of `scoretrack track`: frames in scene order, detections read per sample from the
+// submission file, one PointTracker, output streamed to a tracking submission.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scoretrack/io/frames.hpp"
+#include "scoretrack/io/submission_reader.hpp"
+#include "scoretrack/tracking/point_tracker.hpp"
+
+namespace scoretrack::tracking {
+
+struct TrackRunOptions {
+  bool ignore_extra_samples = false;  // detections of samples outside the frame list are otherwise an error
+  std::map<std::string, bool> meta_overrides;  // e.g. {"use_camera": true}
+  std::function<void(std::size_t done, std::size_t total)> progress;  // called once per frame
+};
+
+struct TrackRunStats {
+  std::size_t frames = 0;
+  std::size_t scenes = 0;
+  std::size_t frames_without_detections = 0;
+  std::size_t extra_samples = 0;
+  std::uint64_t detections_read = 0;
+  std::uint64_t boxes_written = 0;
+  std::uint64_t boxes_dropped_over_limit = 0;
+  std::size_t samples_over_limit = 0;
+  std::uint64_t tracks = 0;  // distinct tracking ids written
+};
+
+// Receives each frame's written boxes (e.g. to write a file, or to feed an in-memory evaluation).
+using FrameSink = std::function<void(const io::Frame& frame, std::span<const TrackOutput> boxes)>;
+
+// Runs the tracker over `frames`; `detections_for` yields a frame's detections (empty if none).
+// Applies the per-sample box limit (highest scores kept) before the sink sees the boxes.
+TrackRunStats run_tracker(const TrackerConfig& config, const std::vector<io::Frame>& frames,
+                          const std::function<std::span<const Box>(const io::Frame&, bool& found)>& detections_for,
+                          const FrameSink& sink, const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+// The whole `track` command: reads DETECTIONS, writes OUTPUT atomically.
+TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::path& detections,
+                         const std::vector<io::Frame>& frames, const std::filesystem::path& output,
+                         const TrackRunOptions& options = {});
+
+// The meta block to write: the detections' meta (or CenterPoint's defaults), with overrides applied.
+std::string output_meta_json(const std::optional<std::string>& detection_meta,
+                             const std::map<std::string, bool>& overrides, const std::string& source);
+
+}  // namespace scoretrack::tracking

@@ -1,0 +1,60 @@
+#pragma once
+// Every parameter of the point tracker and its tracklet lifecycle. Loaded from JSON (configs/*.json),
+// checked against the schema (unknown keys, wrong types and out-of-range values are ConfigErrors), and
+// printable back as JSON (--dump-config).
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "scoretrack/core/classes.hpp"
+#include "scoretrack/tracking/score_update.hpp"
+
+namespace scoretrack::tracking {
+
+enum class Lifecycle { count, score };
+enum class AssociationMethod { greedy, hungarian };
+// Floating-point flavour of the velocity back-projection: CenterPoint adds in float64 and rounds once to
+// float32; CBMOT rounds centre and offset to float32 first and adds in float32.
+enum class Backprojection { centerpoint, cbmot };
+
+struct TrackerConfig {
+  ClassSet tracked_classes = ClassSet::tracking();
+  ClassSet output_classes = ClassSet::tracking();
+  std::array<double, kNumDetectionClasses> max_distance{3, 5.5, 4, 13, 1, 3, 4, 1, 1, 1};
+
+  AssociationMethod association = AssociationMethod::greedy;
+  bool sort_by_score = false;  // serve detections by descending score instead of input order
+  Backprojection backprojection = Backprojection::centerpoint;
+
+  Lifecycle lifecycle = Lifecycle::count;
+  ScoreUpdate score_update = ScoreUpdate::multiplication;
+  double decay = 0.0;
+  int max_age = 3;
+  int min_hits = 1;
+  // nullopt disables the test: never activate coasting tracklets / never delete by score / every
+  // newborn is active.
+  std::optional<double> activation_threshold;
+  std::optional<double> deletion_threshold;
+  std::optional<double> detection_threshold;
+
+  int max_boxes_per_sample = 500;
+};
+
+// The presets shipped in configs/: "centerpoint", "cbmot-count", "cbmot-score".
+std::optional<TrackerConfig> preset(std::string_view name);
+
+// Overlays the keys present in `j` onto `base`; throws ConfigError naming `source` and the key.
+TrackerConfig apply_config_json(TrackerConfig base, const nlohmann::json& j, const std::string& source);
+TrackerConfig load_config_file(const std::string& path, TrackerConfig base = {});
+nlohmann::json to_json(const TrackerConfig& config);
+
+// Sets one parameter from its textual form, as a grid or a flag gives it ("decay", "max_distance.car",
+// "score_update", ...). Throws ConfigError for an unknown name or a bad value.
+void set_parameter(TrackerConfig& config, std::string_view name, std::string_view value);
+
+void validate(const TrackerConfig& config);
+
+}  // namespace scoretrack::tracking

@@ -1,0 +1,185 @@
+#include "scoretrack/io/frames.hpp"
+
+#include <simdjson.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "scoretrack/core/error.hpp"
+
+namespace scoretrack::io {
+
+void validate_frames(const std::vector<Frame>& frames, const std::string& source) {
+  std::unordered_set<std::string_view> seen;
+  seen.reserve(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Frame& f = frames[i];
+    const std::string place = "frame " + std::to_string(i) + " (token " + f.token + ")";
+    if (!seen.insert(f.token).second) throw InputError(source, place, "duplicate sample token");
+    if (i == 0 && !f.first) throw InputError(source, place, "the first frame must start a scene (\"first\": true)");
+    if (!std::isfinite(f.timestamp)) throw InputError(source, place, "non-finite timestamp");
+    if (i > 0 && !f.first && !(f.timestamp > frames[i - 1].timestamp)) {
+      throw InputError(source, place, "timestamp does not increase inside its scene");
+    }
+  }
+}
+
+std::vector<Frame> read_frames_meta(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "", "cannot open");
+  if (in.peek() == std::ifstream::traits_type::eof()) throw InputError(path.string(), "", "empty file");
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path.string(), "byte " + std::to_string(e.byte), "malformed JSON");
+  }
+  const auto it = doc.is_object() ? doc.find("frames") : doc.end();
+  if (it == doc.end() || !it->is_array()) throw InputError(path.string(), "", "expected {\"frames\": [...]}");
+  std::vector<Frame> frames;
+  frames.reserve(it->size());
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const auto& f = (*it)[i];
+    const std::string place = "frame " + std::to_string(i);
+    if (!f.is_object()) throw InputError(path.string(), place, "a frame must be an object");
+    const auto tok = f.find("token");
+    const auto ts = f.find("timestamp");
+    const auto first = f.find("first");
+    if (tok == f.end() || !tok->is_string()) throw InputError(path.string(), place, "\"token\" must be a string");
+    if (ts == f.end() || !ts->is_number()) throw InputError(path.string(), place, "\"timestamp\" must be a number");
+    if (first == f.end() || !first->is_boolean()) {
+      throw InputError(path.string(), place, "\"first\" must be a boolean");
+    }
+    frames.push_back({tok->get<std::string>(), ts->get<double>(), first->get<bool>()});
+  }
+  if (frames.empty()) throw InputError(path.string(), "", "no frames");
+  validate_frames(frames, path.string());
+  return frames;
+}
+
+namespace {
+
+struct SampleRecord {
+  std::int64_t timestamp = 0;
+  std::string next;
+  std::string scene_token;
+};
+
+simdjson::padded_string load_table(const std::filesystem::path& path) {
+  simdjson::padded_string text;
+  if (simdjson::padded_string::load(path.string()).get(text)) {
+    throw InputError(path.string(), "", "cannot read table (missing?)");
+  }
+  return text;
+}
+
+std::string get_string_field(simdjson::ondemand::object& obj, const char* key, const std::string& file,
+                             std::size_t index) {
+  std::string_view v;
+  if (obj[key].get_string().get(v)) {
+    throw InputError(file, "record " + std::to_string(index), std::string("missing or non-string field \"") + key + "\"");
+  }
+  return std::string(v);
+}
+
+}  // namespace
+
+std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, const std::string& version,
+                                      const std::vector<std::string>& scene_names) {
+  const auto dir = dataroot / version;
+  if (!std::filesystem::is_directory(dir)) throw InputError(dir.string(), "", "no such database directory");
+
+  // scene.json: name -> (first sample, number of samples).
+  struct SceneRecord {
+    std::string first_sample;
+    std::string last_sample;
+    std::int64_t nbr_samples = -1;
+  };
+  std::unordered_map<std::string, SceneRecord> scenes;
+  std::unordered_map<std::string, std::string> scene_token_by_name;
+  {
+    const auto file = (dir / "scene.json").string();
+    auto text = load_table(file);
+    simdjson::ondemand::parser parser;
+    try {
+      auto doc = parser.iterate(text);
+      std::size_t i = 0;
+      for (auto rec : doc.get_array()) {
+        simdjson::ondemand::object obj = rec.get_object();
+        SceneRecord s;
+        const std::string token = get_string_field(obj, "token", file, i);
+        const std::string name = get_string_field(obj, "name", file, i);
+        s.first_sample = get_string_field(obj, "first_sample_token", file, i);
+        s.last_sample = get_string_field(obj, "last_sample_token", file, i);
+        std::int64_t n = -1;
+        if (!obj["nbr_samples"].get_int64().get(n)) s.nbr_samples = n;
+        scene_token_by_name[name] = token;
+        scenes.emplace(name, std::move(s));
+        ++i;
+      }
+    } catch (const simdjson::simdjson_error& e) {
+      throw InputError(file, "", std::string("malformed table: ") + e.what());
+    }
+  }
+  std::unordered_map<std::string, SampleRecord> samples;
+  {
+    const auto file = (dir / "sample.json").string();
+    auto text = load_table(file);
+    simdjson::ondemand::parser parser;
+    try {
+      auto doc = parser.iterate(text);
+      std::size_t i = 0;
+      for (auto rec : doc.get_array()) {
+        simdjson::ondemand::object obj = rec.get_object();
+        SampleRecord s;
+        const std::string token = get_string_field(obj, "token", file, i);
+        if (obj["timestamp"].get_int64().get(s.timestamp)) {
+          throw InputError(file, "record " + std::to_string(i) + " (token " + token + ")", "\"timestamp\" must be an integer");
+        }
+        s.scene_token = get_string_field(obj, "scene_token", file, i);
+        s.next = get_string_field(obj, "next", file, i);
+        samples.emplace(token, std::move(s));
+        ++i;
+      }
+    } catch (const simdjson::simdjson_error& e) {
+      throw InputError(file, "", std::string("malformed table: ") + e.what());
+    }
+  }
+
+  std::vector<Frame> frames;
+  const std::string sample_file = (dir / "sample.json").string();
+  for (const auto& name : scene_names) {
+    const auto it = scenes.find(name);
+    if (it == scenes.end()) throw InputError((dir / "scene.json").string(), name, "scene not in the database");
+    std::string token = it->second.first_sample;
+    std::string last;
+    bool first = true;
+    std::int64_t count = 0;
+    while (!token.empty()) {
+      const auto s = samples.find(token);
+      if (s == samples.end()) throw InputError(sample_file, "sample " + token + " of " + name, "sample not in table");
+      if (s->second.scene_token != scene_token_by_name[name]) {
+        throw InputError(sample_file, "sample " + token, "belongs to another scene than " + name);
+      }
+      frames.push_back({token, static_cast<double>(s->second.timestamp) * 1e-6, first});
+      first = false;
+      last = token;
+      token = s->second.next;
+      if (++count > static_cast<std::int64_t>(samples.size())) {
+        throw InputError(sample_file, name, "cycle in the sample chain");
+      }
+    }
+    if (last != it->second.last_sample) {
+      throw InputError(sample_file, name, "the sample chain does not end at last_sample_token");
+    }
+    if (it->second.nbr_samples >= 0 && it->second.nbr_samples != count) {
+      throw InputError((dir / "scene.json").string(), name, "nbr_samples does not match the sample chain");
+    }
+  }
+  validate_frames(frames, sample_file);
+  return frames;
+}
+
+}  // namespace scoretrack::io

@@ -1,0 +1,388 @@
+#include "scoretrack/io/submission_reader.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <simdjson.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <unordered_map>
+
+#include "scoretrack/core/error.hpp"
+#include "scoretrack/io/json_scan.hpp"
+
+namespace scoretrack::io {
+namespace {
+
+struct StringHash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+};
+
+class FileDescriptor {
+ public:
+  explicit FileDescriptor(const std::filesystem::path& path) : fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {
+    if (fd_ < 0) throw InputError(path.string(), "", std::string("cannot open: ") + std::strerror(errno));
+  }
+  FileDescriptor(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(const FileDescriptor&) = delete;
+  ~FileDescriptor() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  int get() const { return fd_; }
+
+ private:
+  int fd_;
+};
+
+// Reads `size` bytes at `offset`; fails loudly on a short read (the file changed under us).
+void read_exact(int fd, char* out, std::uint64_t offset, std::size_t size, const std::string& file) {
+  while (size > 0) {
+    const ssize_t n = ::pread(fd, out, size, static_cast<off_t>(offset));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw InputError(file, "byte " + std::to_string(offset), "read failed or file truncated");
+    out += n;
+    offset += static_cast<std::uint64_t>(n);
+    size -= static_cast<std::size_t>(n);
+  }
+}
+
+// Sequential reader of the top-level structure in fixed-size blocks.
+class BlockScanner {
+ public:
+  BlockScanner(int fd, std::size_t block, std::string file) : fd_(fd), buf_(block), file_(std::move(file)) {}
+
+  std::uint64_t offset() const { return base_ + pos_; }
+  std::string where() const { return "byte " + std::to_string(offset()); }
+
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(file_, where(), what); }
+
+  // -1 at end of file.
+  int peek() {
+    if (pos_ == end_ && !refill()) return -1;
+    return static_cast<unsigned char>(buf_[pos_]);
+  }
+  char next() {
+    const int c = peek();
+    if (c < 0) fail("unexpected end of file");
+    ++pos_;
+    return static_cast<char>(c);
+  }
+  void skip_ws() {
+    for (int c = peek(); c == ' ' || c == '\n' || c == '\r' || c == '\t'; c = peek()) ++pos_;
+  }
+  void expect(char c, const char* what) {
+    skip_ws();
+    if (peek() != static_cast<unsigned char>(c)) fail(std::string("expected ") + what);
+    ++pos_;
+  }
+
+  std::string read_string() {
+    skip_ws();
+    if (peek() != '"') fail("expected a string");
+    ++pos_;
+    std::string s;
+    for (;;) {
+      const char c = next();
+      if (c == '"') return s;
+      if (static_cast<unsigned char>(c) < 0x20) fail("control character in string");
+      if (c != '\\') {
+        s.push_back(c);
+        continue;
+      }
+      const char e = next();
+      switch (e) {
+        case '"': case '\\': case '/': s.push_back(e); break;
+        case 'b': s.push_back('\b'); break;
+        case 'f': s.push_back('\f'); break;
+        case 'n': s.push_back('\n'); break;
+        case 'r': s.push_back('\r'); break;
+        case 't': s.push_back('\t'); break;
+        case 'u': {
+          unsigned v = 0;
+          for (int k = 0; k < 4; ++k) {
+            const char h = next();
+            v <<= 4;
+            if (h >= '0' && h <= '9') v |= static_cast<unsigned>(h - '0');
+            else if (h >= 'a' && h <= 'f') v |= static_cast<unsigned>(h - 'a' + 10);
+            else if (h >= 'A' && h <= 'F') v |= static_cast<unsigned>(h - 'A' + 10);
+            else fail("bad \\u escape");
+          }
+          if (v >= 0x80) fail("non-ASCII \\u escape in a key");
+          s.push_back(static_cast<char>(v));
+          break;
+        }
+        default: fail("bad escape in string");
+      }
+    }
+  }
+
+  // Skips one value; if `capture`, appends its text. Returns the value's start offset.
+  std::uint64_t skip_value(std::string* capture = nullptr) {
+    skip_ws();
+    const std::uint64_t start = offset();
+    const int c = peek();
+    if (c < 0) fail("unexpected end of file, expected a value");
+    if (c == '[' || c == '{') {
+      ValueEndFinder finder;
+      for (;;) {
+        if (pos_ == end_ && !refill()) fail("unexpected end of file inside a value that starts at byte " +
+                                            std::to_string(start));
+        const std::size_t n = finder.feed(buf_.data() + pos_, end_ - pos_);
+        const std::size_t used = n == ValueEndFinder::npos ? end_ - pos_ : n;
+        if (capture) capture->append(buf_.data() + pos_, used);
+        pos_ += used;
+        if (n != ValueEndFinder::npos) return start;
+      }
+    }
+    if (c == '"') {
+      const std::string s = read_string();
+      if (capture) capture->append("\"" + s + "\"");
+      return start;
+    }
+    if (c == ']' || c == '}' || c == ',' || c == ':') fail("expected a value");
+    for (int d = peek(); d >= 0 && d != ',' && d != '}' && d != ']' && d != ' ' && d != '\n' && d != '\r' &&
+                         d != '\t';
+         d = peek()) {
+      if (capture) capture->push_back(static_cast<char>(d));
+      ++pos_;
+    }
+    return start;
+  }
+
+ private:
+  bool refill() {
+    base_ += end_;
+    pos_ = end_ = 0;
+    for (;;) {
+      const ssize_t n = ::read(fd_, buf_.data(), buf_.size());
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) throw InputError(file_, where(), std::string("read failed: ") + std::strerror(errno));
+      end_ = static_cast<std::size_t>(n);
+      return n > 0;
+    }
+  }
+
+  int fd_;
+  std::vector<char> buf_;
+  std::string file_;
+  std::uint64_t base_ = 0;
+  std::size_t pos_ = 0;
+  std::size_t end_ = 0;
+};
+
+}  // namespace
+
+struct SubmissionReader::Impl {
+  explicit Impl(const std::filesystem::path& path) : fd(path) {}
+  FileDescriptor fd;
+  std::unordered_map<std::string, std::size_t, StringHash, std::equal_to<>> index;
+  std::vector<char> slice;  // reused, with simdjson's padding
+  simdjson::dom::parser parser;
+  std::vector<SubmissionBox> boxes;
+};
+
+SubmissionReader::SubmissionReader(std::filesystem::path path, SubmissionReaderOptions options)
+    : path_(std::move(path)), options_(options), impl_(std::make_unique<Impl>(path_)) {
+  struct stat st {};
+  if (::fstat(impl_->fd.get(), &st) != 0) throw InputError(path_.string(), "", "cannot stat");
+  file_size_ = static_cast<std::uint64_t>(st.st_size);
+  if (file_size_ == 0) throw InputError(path_.string(), "", "empty file");
+
+  BlockScanner scan(impl_->fd.get(), options_.block_size, path_.string());
+  scan.skip_ws();
+  if (scan.peek() < 0) throw InputError(path_.string(), "", "empty file (only whitespace)");
+  scan.expect('{', "'{' at the start of a submission");
+  bool have_results = false;
+  scan.skip_ws();
+  if (scan.peek() == '}') {
+    scan.next();
+  } else {
+    for (;;) {
+      const std::string key = scan.read_string();
+      scan.expect(':', "':' after a key");
+      scan.skip_ws();
+      if (key == "results") {
+        if (have_results) scan.fail("duplicate key \"results\"");
+        have_results = true;
+        scan.expect('{', "an object as the value of \"results\"");
+        scan.skip_ws();
+        if (scan.peek() == '}') {
+          scan.next();
+        } else {
+          for (;;) {
+            const std::uint64_t key_offset = scan.offset();
+            std::string token = scan.read_string();
+            scan.expect(':', "':' after a sample token");
+            scan.skip_ws();
+            if (scan.peek() != '[') {
+              scan.fail("sample " + token + ": expected an array of boxes");
+            }
+            const std::uint64_t start = scan.skip_value();
+            if (impl_->index.count(token)) {
+              throw InputError(path_.string(), "byte " + std::to_string(key_offset),
+                               "duplicate sample token " + token);
+            }
+            impl_->index.emplace(token, samples_.size());
+            samples_.push_back({std::move(token), start, scan.offset() - start});
+            scan.skip_ws();
+            const char sep = scan.next();
+            if (sep == '}') break;
+            if (sep != ',') scan.fail("expected ',' or '}' in \"results\"");
+          }
+        }
+      } else if (key == "meta") {
+        std::string text;
+        scan.skip_value(&text);
+        meta_json_ = std::move(text);
+      } else {
+        scan.skip_value();
+      }
+      scan.skip_ws();
+      const char sep = scan.next();
+      if (sep == '}') break;
+      if (sep != ',') scan.fail("expected ',' or '}' at the top level");
+    }
+  }
+  scan.skip_ws();
+  if (scan.peek() >= 0) scan.fail("unexpected data after the top-level object");
+  if (!have_results) throw InputError(path_.string(), "", "no \"results\" object");
+}
+
+SubmissionReader::SubmissionReader(SubmissionReader&&) noexcept = default;
+SubmissionReader& SubmissionReader::operator=(SubmissionReader&&) noexcept = default;
+SubmissionReader::~SubmissionReader() = default;
+
+const SampleSlice* SubmissionReader::find(std::string_view token) const {
+  const auto it = impl_->index.find(token);
+  return it == impl_->index.end() ? nullptr : &samples_[it->second];
+}
+
+namespace {
+
+using simdjson::dom::element;
+
+template <std::size_t N, typename Fail>
+void read_numbers(element v, std::array<double, N>& out, const char* field, const Fail& fail) {
+  simdjson::dom::array arr;
+  if (v.get_array().get(arr)) {
+    fail(std::string("\"") + field + "\" must be an array of " + std::to_string(N) + " numbers");
+  }
+  if (arr.size() != N) {
+    fail(std::string("\"") + field + "\" must have " + std::to_string(N) + " elements, has " +
+         std::to_string(arr.size()));
+  }
+  std::size_t n = 0;
+  for (element e : arr) {
+    double x;
+    // get_double() also accepts integers; NaN/Infinity are not JSON and fail in the parser already.
+    if (e.get_double().get(x)) fail(std::string("\"") + field + "\" must hold numbers");
+    if (!std::isfinite(x)) fail(std::string("\"") + field + "\" holds a non-finite number");
+    out[n++] = x;
+  }
+}
+
+}  // namespace
+
+std::span<const SubmissionBox> SubmissionReader::read(const SampleSlice& sample) {
+  auto& impl = *impl_;
+  const std::size_t len = static_cast<std::size_t>(sample.length);
+  if (impl.slice.size() < len + simdjson::SIMDJSON_PADDING) impl.slice.resize(len + simdjson::SIMDJSON_PADDING);
+  read_exact(impl.fd.get(), impl.slice.data(), sample.offset, len, path_.string());
+  impl.boxes.clear();
+
+  const bool tracking = options_.kind == SubmissionKind::tracking;
+  std::size_t box_index = 0;
+  auto fail_box = [&](const std::string& what) {
+    throw InputError(path_.string(), "sample " + sample.token + ", box " + std::to_string(box_index), what);
+  };
+
+  // The DOM of one sample (a few hundred kB at most); simdjson picks the best kernel at run time.
+  simdjson::dom::element doc;
+  if (auto err = impl.parser.parse(impl.slice.data(), len, false).get(doc)) {
+    throw InputError(path_.string(), "sample " + sample.token + " (array at byte " + std::to_string(sample.offset) + ")",
+                     std::string("malformed JSON: ") + simdjson::error_message(err));
+  }
+  simdjson::dom::array arr;
+  if (doc.get_array().get(arr)) fail_box("expected an array of boxes");
+  impl.boxes.reserve(arr.size());
+  const std::string_view name_key = tracking ? "tracking_name" : "detection_name";
+  const std::string_view score_key = tracking ? "tracking_score" : "detection_score";
+  for (element e : arr) {
+    simdjson::dom::object obj;
+    if (e.get_object().get(obj)) fail_box("a box must be a JSON object");
+    SubmissionBox box;
+    bool has_t = false, has_s = false, has_r = false, has_v = false, has_name = false, has_score = false,
+         has_id = false, has_token = false;
+    box.score = -1.0;  // the devkit's default for a missing tracking_score
+    for (const auto field : obj) {
+      const std::string_view key = field.key;
+      const element v = field.value;
+      if (key == "translation") {
+        read_numbers(v, box.translation, "translation", fail_box);
+        has_t = true;
+      } else if (key == "size") {
+        read_numbers(v, box.size, "size", fail_box);
+        has_s = true;
+      } else if (key == "rotation") {
+        read_numbers(v, box.rotation, "rotation", fail_box);
+        has_r = true;
+      } else if (key == "velocity") {
+        read_numbers(v, box.velocity, "velocity", fail_box);
+        has_v = true;
+      } else if (key == name_key) {
+        std::string_view name;
+        if (v.get_string().get(name)) fail_box("\"" + std::string(key) + "\" must be a string");
+        const auto cls = parse_class(name);
+        if (!cls || (tracking && !is_tracking_class(*cls))) fail_box("unknown class name \"" + std::string(name) + "\"");
+        box.name = *cls;
+        has_name = true;
+      } else if (key == score_key) {
+        if (v.get_double().get(box.score) || !std::isfinite(box.score)) {
+          fail_box("\"" + std::string(key) + "\" must be a finite number");
+        }
+        has_score = true;
+      } else if (tracking && key == "tracking_id") {
+        if (v.get_string().get(box.tracking_id)) fail_box("\"tracking_id\" must be a string");
+        has_id = true;
+      } else if (key == "sample_token") {
+        std::string_view tok;
+        if (v.get_string().get(tok)) fail_box("\"sample_token\" must be a string");
+        has_token = true;
+      }
+      // Other fields (attribute_name, num_pts, ego_translation, ...) are not needed here.
+    }
+    const char* missing = !has_t ? "translation"
+                          : !has_s ? "size"
+                          : !has_r ? "rotation"
+                          : !has_v ? "velocity"
+                          : !has_name ? (tracking ? "tracking_name" : "detection_name")
+                          : (!has_score && !tracking) ? "detection_score"
+                          : (tracking && !has_id) ? "tracking_id"
+                          : (tracking && !has_token) ? "sample_token"
+                                                     : nullptr;
+    if (missing) fail_box(std::string("missing field \"") + missing + "\"");
+    for (double s : box.size) {
+      if (s < 0) fail_box("negative size");
+    }
+    if (options_.rotation_norm_tolerance >= 0) {
+      const auto& q = box.rotation;
+      const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (!(std::abs(norm - 1.0) <= options_.rotation_norm_tolerance)) {
+        fail_box("rotation quaternion has norm " + std::to_string(norm) + ", far from 1");
+      }
+      if (norm != 1.0) {
+        for (double& c : box.rotation) c /= norm;
+      }
+    }
+    impl.boxes.push_back(box);
+    ++box_index;
+  }
+  return impl.boxes;
+}
+
+}  // namespace scoretrack::io

@@ -1,0 +1,251 @@
+#include "scoretrack/tracking/tracker_config.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "scoretrack/core/error.hpp"
+
+namespace scoretrack::tracking {
+namespace {
+
+constexpr std::array<double, kNumDetectionClasses> kCenterPointGates{3, 5.5, 4, 13, 1, 3, 4, 1, 1, 1};
+constexpr std::array<double, kNumDetectionClasses> kCbmotGates{2.5, 5.5, 3, 4, 1, 2, 4, 1, 1, 1};
+
+[[noreturn]] void bad(const std::string& source, std::string_view key, const std::string& what) {
+  throw ConfigError(source + ": \"" + std::string(key) + "\": " + what);
+}
+
+ObjectClass class_or_throw(std::string_view name, const std::string& source, std::string_view key) {
+  const auto c = parse_class(name);
+  if (!c) bad(source, key, "unknown class \"" + std::string(name) + "\"");
+  return *c;
+}
+
+ClassSet class_set(const nlohmann::json& j, const std::string& source, std::string_view key) {
+  if (!j.is_array()) bad(source, key, "expected an array of class names");
+  ClassSet set;
+  for (const auto& e : j) {
+    if (!e.is_string()) bad(source, key, "expected class names");
+    set.insert(class_or_throw(e.get<std::string>(), source, key));
+  }
+  return set;
+}
+
+nlohmann::json class_list(ClassSet set) {
+  auto a = nlohmann::json::array();
+  for (std::size_t i = 0; i < kNumDetectionClasses; ++i) {
+    if (set.contains(static_cast<ObjectClass>(i))) a.push_back(kClassNames[i]);
+  }
+  return a;
+}
+
+double number(const nlohmann::json& j, const std::string& source, std::string_view key) {
+  if (!j.is_number()) bad(source, key, "expected a number");
+  return j.get<double>();
+}
+
+int integer(const nlohmann::json& j, const std::string& source, std::string_view key) {
+  if (!j.is_number_integer()) bad(source, key, "expected an integer");
+  return j.get<int>();
+}
+
+std::optional<double> threshold(const nlohmann::json& j, const std::string& source, std::string_view key) {
+  if (j.is_null()) return std::nullopt;
+  return number(j, source, key);
+}
+
+std::string text(const nlohmann::json& j, const std::string& source, std::string_view key) {
+  if (!j.is_string()) bad(source, key, "expected a string");
+  return j.get<std::string>();
+}
+
+}  // namespace
+
+std::optional<TrackerConfig> preset(std::string_view name) {
+  TrackerConfig c;
+  if (name == "centerpoint") {
+    // CenterPoint's pub_test.py: 7 classes, its gate table, max_age 3, every match and newborn written.
+    c.tracked_classes = ClassSet::tracking();
+    c.max_distance = kCenterPointGates;
+    c.backprojection = Backprojection::centerpoint;
+    c.lifecycle = Lifecycle::count;
+    c.max_age = 3;
+    c.min_hits = 1;
+    return c;
+  }
+  if (name == "cbmot-count" || name == "cbmot-score") {
+    // CBMOT's Results.sh lines 1 and 3: all 10 classes tracked, 7 written, its tuned gate table.
+    c.tracked_classes = ClassSet::all();
+    c.max_distance = kCbmotGates;
+    c.backprojection = Backprojection::cbmot;
+    c.min_hits = 1;
+    c.activation_threshold = 1.0;
+    c.deletion_threshold = 0.0;
+    c.detection_threshold = 0.0;
+    if (name == "cbmot-count") {
+      c.lifecycle = Lifecycle::count;
+      c.decay = 0.0;
+      c.max_age = 3;
+    } else {
+      c.lifecycle = Lifecycle::score;
+      c.score_update = ScoreUpdate::multiplication;
+      c.decay = 0.2;
+      c.max_age = 40;
+    }
+    return c;
+  }
+  return std::nullopt;
+}
+
+TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const std::string& source) {
+  if (!j.is_object()) throw ConfigError(source + ": a tracker config must be a JSON object");
+  if (const auto p = j.find("preset"); p != j.end()) {
+    const auto base = preset(text(*p, source, "preset"));
+    if (!base) bad(source, "preset", "unknown preset \"" + p->get<std::string>() + "\"");
+    c = *base;
+  }
+  for (const auto& [key, v] : j.items()) {
+    if (key == "preset" || key == "description") continue;
+    if (key == "tracked_classes") {
+      c.tracked_classes = class_set(v, source, key);
+    } else if (key == "output_classes") {
+      c.output_classes = class_set(v, source, key);
+    } else if (key == "max_distance") {
+      if (!v.is_object()) bad(source, key, "expected an object {class: metres}");
+      for (const auto& [cls, d] : v.items()) {
+        c.max_distance[class_index(class_or_throw(cls, source, key))] = number(d, source, "max_distance." + cls);
+      }
+    } else if (key == "association") {
+      const auto s = text(v, source, key);
+      if (s == "greedy") c.association = AssociationMethod::greedy;
+      else if (s == "hungarian") c.association = AssociationMethod::hungarian;
+      else bad(source, key, "expected \"greedy\" or \"hungarian\"");
+    } else if (key == "sort_by_score") {
+      if (!v.is_boolean()) bad(source, key, "expected true or false");
+      c.sort_by_score = v.get<bool>();
+    } else if (key == "backprojection") {
+      const auto s = text(v, source, key);
+      if (s == "centerpoint") c.backprojection = Backprojection::centerpoint;
+      else if (s == "cbmot") c.backprojection = Backprojection::cbmot;
+      else bad(source, key, "expected \"centerpoint\" or \"cbmot\"");
+    } else if (key == "lifecycle") {
+      const auto s = text(v, source, key);
+      if (s == "count") c.lifecycle = Lifecycle::count;
+      else if (s == "score") c.lifecycle = Lifecycle::score;
+      else bad(source, key, "expected \"count\" or \"score\"");
+    } else if (key == "score_update") {
+      const auto f = parse_score_update(text(v, source, key));
+      if (!f) bad(source, key, "expected mul, parallel, add or max");
+      c.score_update = *f;
+    } else if (key == "decay") {
+      c.decay = number(v, source, key);
+    } else if (key == "max_age") {
+      c.max_age = integer(v, source, key);
+    } else if (key == "min_hits") {
+      c.min_hits = integer(v, source, key);
+    } else if (key == "activation_threshold") {
+      c.activation_threshold = threshold(v, source, key);
+    } else if (key == "deletion_threshold") {
+      c.deletion_threshold = threshold(v, source, key);
+    } else if (key == "detection_threshold") {
+      c.detection_threshold = threshold(v, source, key);
+    } else if (key == "max_boxes_per_sample") {
+      c.max_boxes_per_sample = integer(v, source, key);
+    } else {
+      bad(source, key, "unknown parameter");
+    }
+  }
+  validate(c);
+  return c;
+}
+
+TrackerConfig load_config_file(const std::string& path, TrackerConfig base) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open config file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError(path + ": malformed JSON at byte " + std::to_string(e.byte));
+  }
+  return apply_config_json(std::move(base), j, path);
+}
+
+nlohmann::json to_json(const TrackerConfig& c) {
+  nlohmann::json j;
+  j["tracked_classes"] = class_list(c.tracked_classes);
+  j["output_classes"] = class_list(c.output_classes);
+  nlohmann::json gates = nlohmann::json::object();
+  for (std::size_t i = 0; i < kNumDetectionClasses; ++i) {
+    if (c.tracked_classes.contains(static_cast<ObjectClass>(i))) gates[std::string(kClassNames[i])] = c.max_distance[i];
+  }
+  j["max_distance"] = gates;
+  j["association"] = c.association == AssociationMethod::greedy ? "greedy" : "hungarian";
+  j["sort_by_score"] = c.sort_by_score;
+  j["backprojection"] = c.backprojection == Backprojection::centerpoint ? "centerpoint" : "cbmot";
+  j["lifecycle"] = c.lifecycle == Lifecycle::count ? "count" : "score";
+  j["score_update"] = std::string(score_update_name(c.score_update));
+  j["decay"] = c.decay;
+  j["max_age"] = c.max_age;
+  j["min_hits"] = c.min_hits;
+  auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  j["activation_threshold"] = opt(c.activation_threshold);
+  j["deletion_threshold"] = opt(c.deletion_threshold);
+  j["detection_threshold"] = opt(c.detection_threshold);
+  j["max_boxes_per_sample"] = c.max_boxes_per_sample;
+  return j;
+}
+
+void set_parameter(TrackerConfig& c, std::string_view name, std::string_view value) {
+  // Route through the JSON path so flags, grids and files share one set of checks.
+  nlohmann::json v;
+  const std::string s(value);
+  double d = 0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
+  const bool is_number = ec == std::errc() && ptr == s.data() + s.size();
+  if (s == "null" || s == "none") v = nullptr;
+  else if (s == "true" || s == "false") v = (s == "true");
+  else if (is_number && s.find_first_of(".eE") == std::string::npos) v = static_cast<long long>(d);
+  else if (is_number) v = d;
+  else v = s;
+  nlohmann::json j;
+  if (name.starts_with("max_distance.")) {
+    j["max_distance"][std::string(name.substr(13))] = v;
+  } else if (name == "tracked_classes" || name == "output_classes") {
+    auto a = nlohmann::json::array();
+    std::string_view rest = value;
+    while (!rest.empty()) {
+      const auto comma = rest.find(',');
+      a.push_back(std::string(rest.substr(0, comma)));
+      rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+    }
+    j[std::string(name)] = a;
+  } else {
+    j[std::string(name)] = v;
+  }
+  c = apply_config_json(c, j, "parameter " + std::string(name));
+}
+
+void validate(const TrackerConfig& c) {
+  auto fail = [](const std::string& what) { throw ConfigError("invalid tracker config: " + what); };
+  if (c.tracked_classes.empty()) fail("no tracked classes");
+  for (std::size_t i = 0; i < kNumDetectionClasses; ++i) {
+    if (!(c.max_distance[i] >= 0) || !std::isfinite(c.max_distance[i])) {
+      fail("max_distance." + std::string(kClassNames[i]) + " must be a finite number >= 0");
+    }
+    if (c.output_classes.contains(static_cast<ObjectClass>(i)) && !is_tracking_class(static_cast<ObjectClass>(i))) {
+      fail("output class " + std::string(kClassNames[i]) + " is not a nuScenes tracking class");
+    }
+  }
+  if (!(c.decay >= 0 && c.decay <= 1)) fail("decay must be in [0, 1]");
+  if (c.max_age < 1) fail("max_age must be >= 1");
+  if (c.min_hits < 0) fail("min_hits must be >= 0");
+  if (c.max_boxes_per_sample < 1) fail("max_boxes_per_sample must be >= 1");
+  for (const auto* t : {&c.activation_threshold, &c.deletion_threshold, &c.detection_threshold}) {
+    if (*t && !std::isfinite(**t)) fail("thresholds must be finite numbers or null");
+  }
+}
+
+}  // namespace scoretrack::tracking
