@@ -1,0 +1,78 @@
+#pragma once
+// The persistent object map of Choi et al. 2019: each detection is matched to one of the k nearest stored
+// objects by the 2-D IoU of the stored 3-D box projected into the current image; a matched record is
+// replaced only by an observation with a higher Object Integrity Score, so a label seen well from afar
+// survives the detector's close-range confusions.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scoretrack/persist/camera.hpp"
+#include "scoretrack/persist/ois_config.hpp"
+#include "scoretrack/persist/ois_input.hpp"
+#include "scoretrack/persist/spatial_hash_grid.hpp"
+
+namespace scoretrack::persist {
+
+struct ObjectRecord {
+  std::uint32_t id = 0;
+  // The best observation so far (highest S_obj):
+  std::string label;
+  double s_obj = 0.0;
+  double s_poc = 0.0;
+  double mean_depth = 0.0;
+  ImageBox box;    // in the image of the frame it was observed in
+  WorldBox world;  // centre in world coordinates, extent along world axes
+  // Book-keeping:
+  std::size_t frames_seen = 0;  // frames with at least one detection associated
+  std::size_t first_seen_frame = 0;
+  std::size_t last_seen_frame = 0;
+  std::size_t last_update_frame = 0;  // frame of the observation the record holds
+  double last_update_timestamp = 0.0;
+  // The baseline the paper compares against: the label of the latest associated detection.
+  std::string latest_label;
+};
+
+enum class AssociationAction {
+  created,   // no candidate above the IoU threshold: a new object
+  replaced,  // matched, and the new S_obj was higher: the record now holds this observation
+  kept,      // matched, the stored S_obj was higher or equal: only the book-keeping changed
+};
+
+const char* to_string(AssociationAction action);
+
+struct Association {
+  std::size_t detection = 0;  // index in the frame
+  std::uint32_t object = 0;
+  AssociationAction action = AssociationAction::created;
+  double iou = 0.0;  // with the matched object's projection (0 when created)
+  double s_obj = 0.0;
+  std::size_t candidates = 0;  // nearest objects considered
+  std::size_t projected = 0;   // of those, visible in the image
+};
+
+struct FrameAssociations {
+  std::size_t frame = 0;
+  double timestamp = 0.0;
+  std::vector<Association> associations;
+};
+
+class ObjectMap {
+ public:
+  explicit ObjectMap(OisConfig config);
+
+  // Associates every detection of the frame in input order; objects created or replaced by an earlier
+  // detection of the same frame are candidates for the later ones.
+  FrameAssociations integrate(const OisFrame& frame, std::size_t frame_index);
+
+  const std::vector<ObjectRecord>& objects() const { return objects_; }
+  const OisConfig& config() const { return config_; }
+
+ private:
+  OisConfig config_;
+  std::vector<ObjectRecord> objects_;  // index == id
+  SpatialHashGrid index_;
+};
+
+}  // namespace scoretrack::persist
