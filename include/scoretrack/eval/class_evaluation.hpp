@@ -1,0 +1,68 @@
+#pragma once
+// The devkit's TrackingEvaluation for one class: score thresholds from the recall targets, one MOT
+// matching run per distinct threshold, and the num_thresholds-entry metric arrays.
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "scoretrack/eval/eval_config.hpp"
+#include "scoretrack/eval/mot_accumulator.hpp"
+#include "scoretrack/eval/scene_tracks.hpp"
+
+namespace scoretrack::eval {
+
+// TrackingMetricData: per-threshold arrays (array order: entry 0 = recall target 1.0). The amota and
+// amotp slots of `metrics` stay empty.
+struct ClassMetricData {
+  std::vector<double> confidence;
+  std::vector<double> recall_hypo;
+  std::array<std::vector<double>, kNumMetrics> metrics;
+  const std::vector<double>& operator[](Metric m) const { return metrics[metric_index(m)]; }
+};
+
+// The per-threshold metrics of one matching run, by Metric index (amota/amotp unused).
+using ThresholdMetrics = std::array<double, kNumMetrics>;
+
+class ClassEvaluation {
+ public:
+  ClassEvaluation(const std::vector<SceneTracks>& scenes, ObjectClass cls, const EvalConfig& cfg,
+                  MotmetricsCompat compat);
+
+  std::size_t gt_box_count() const { return gt_box_count_; }
+  std::size_t gt_track_count() const { return gt_track_count_; }
+
+  // The unthresholded run: collects the scores of MATCHed predictions and derives thresholds and
+  // recall targets (both in array order). Must run before distinct_thresholds().
+  void compute_thresholds();
+  const std::vector<double>& thresholds() const { return thresholds_; }
+  const std::vector<double>& recall_targets() const { return recall_hypo_; }
+  const std::vector<double>& tp_scores() const { return tp_scores_; }
+  // Non-NaN thresholds in array order without repeats: the runs the devkit evaluates.
+  std::vector<double> distinct_thresholds() const;
+
+  // One matching run keeping predictions with score >= threshold (all, if nullopt). Thread-safe.
+  ThresholdMetrics run(std::optional<double> threshold, std::vector<double>* tp_scores = nullptr) const;
+
+  // The metric arrays from the runs of distinct_thresholds() (same order).
+  ClassMetricData assemble(const std::vector<ThresholdMetrics>& runs) const;
+
+ private:
+  struct Frame {
+    std::vector<std::uint32_t> gt_ids;
+    std::vector<double> gx, gy;
+    std::vector<std::uint32_t> pred_ids;
+    std::vector<double> px, py, ps;
+  };
+  struct Scene {
+    std::uint32_t num_gt_ids = 0;
+    std::vector<Frame> frames;
+  };
+  std::vector<Scene> scenes_;
+  const EvalConfig* cfg_;
+  MotmetricsCompat compat_;
+  std::size_t gt_box_count_ = 0;
+  std::size_t gt_track_count_ = 0;
+  std::vector<double> thresholds_, recall_hypo_, tp_scores_;
+};
+
+}  // namespace scoretrack::eval

@@ -1,0 +1,48 @@
+#pragma once
+// The evaluation's view of one scene after filtering, track-mean scores and interpolation: per frame
+// (sample, chronological) the GT and predicted boxes reduced to what the metrics use.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scoretrack/core/classes.hpp"
+#include "scoretrack/eval/eval_config.hpp"
+#include "scoretrack/eval/ground_truth.hpp"
+#include "scoretrack/eval/tracking_results.hpp"
+
+namespace scoretrack::eval {
+
+struct TrackPoint {
+  double x = 0.0;
+  double y = 0.0;
+  double score = -1.0;    // track-mean score (predictions), -1 for GT
+  std::uint32_t id = 0;   // tracking id interned per scene (GT: instance token; prediction: tracking_id)
+  ObjectClass name = ObjectClass::car;
+};
+
+struct SceneTracks {
+  std::string token;
+  std::string name;
+  std::vector<std::int64_t> timestamps;       // one per frame
+  std::vector<std::vector<TrackPoint>> gt;    // per frame, devkit list order (interpolated boxes last)
+  std::vector<std::vector<TrackPoint>> pred;  // per frame
+  std::uint32_t num_gt_ids = 0;
+  std::uint32_t num_pred_ids = 0;
+};
+
+// Box counts along the GT pipeline (the devkit's filter log), summed over the scenes.
+struct FilterCounts {
+  std::size_t total = 0, after_range = 0, after_points = 0, after_racks = 0, after_interpolation = 0;
+};
+
+// Filters (class range, zero points, bicycle racks), averages prediction scores per track and
+// interpolates GT and predicted tracks over missing frames, exactly as the devkit's create_tracks.
+// `results` must have passed validate_tracking_results for `gt`.
+std::vector<SceneTracks> build_scene_tracks(const GroundTruth& gt, const TrackingResults& results,
+                                            const EvalConfig& cfg, FilterCounts* gt_counts = nullptr,
+                                            FilterCounts* pred_counts = nullptr);
+
+// The 3-D oriented containment test of the devkit's points_in_box (faces inclusive).
+bool point_in_box(const Vec3& point, const Vec3& center, const Vec3& size_wlh, const Quat& rotation);
+
+}  // namespace scoretrack::eval

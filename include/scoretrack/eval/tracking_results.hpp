@@ -1,0 +1,42 @@
+#pragma once
+// Tracker output as the evaluation consumes it: per sample token, the tracking boxes. The tracker (or
+// the sweep) can fill it directly; load_tracking_results reads a submission file.
+#include <filesystem>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "scoretrack/core/box.hpp"
+#include "scoretrack/eval/eval_config.hpp"
+#include "scoretrack/eval/ground_truth.hpp"
+
+namespace scoretrack::eval {
+
+struct TrackBox {
+  Vec3 translation{};
+  Vec3 size{};
+  Quat rotation{1.0, 0.0, 0.0, 0.0};
+  Vec2 velocity{};
+  std::string tracking_id;
+  ObjectClass name = ObjectClass::car;
+  double score = -1.0;  // the devkit's default for a missing tracking_score
+  int num_pts = -1;     // -1 = not given; 0 removes the box (zero-point filter)
+};
+
+struct TrackingResults {
+  std::unordered_map<std::string, std::vector<TrackBox>> samples;
+  std::string meta_json = "{}";  // the submission's "meta" object, raw JSON text, copied to the summary
+};
+
+// The submission checks of the devkit (TrackingEval.__init__, load_prediction, TrackingBox): at most
+// max_boxes_per_sample boxes per sample, tracking class names, no NaN/inf except in velocity, sample
+// tokens equal to the split's (a superset for a custom split), at least one box. Throws InputError
+// naming `source` and the sample token / box index.
+void validate_tracking_results(const TrackingResults& results, const GroundTruth& gt, const EvalConfig& cfg,
+                               const std::string& source);
+
+// Reads a tracking submission with io::SubmissionReader (streaming, per sample) and validates it.
+TrackingResults load_tracking_results(const std::filesystem::path& path, const GroundTruth& gt,
+                                      const EvalConfig& cfg);
+
+}  // namespace scoretrack::eval

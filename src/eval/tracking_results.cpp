@@ -1,0 +1,98 @@
+#include "scoretrack/eval/tracking_results.hpp"
+
+#include <cmath>
+
+#include "scoretrack/core/error.hpp"
+#include "scoretrack/io/submission_reader.hpp"
+
+namespace scoretrack::eval {
+namespace {
+
+template <std::size_t N>
+bool all_finite(const std::array<double, N>& a) {
+  for (const double v : a)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+void check_box(const TrackBox& b, const std::string& source, const std::string& token, std::size_t index) {
+  const auto place = [&] { return "sample " + token + ", box " + std::to_string(index); };
+  if (!is_tracking_class(b.name)) {
+    throw InputError(source, place(), "tracking_name '" + std::string(class_name(b.name)) + "' is not a tracking class");
+  }
+  if (!all_finite(b.translation)) throw InputError(source, place(), "translation must be 3 finite numbers");
+  if (!all_finite(b.size)) throw InputError(source, place(), "size must be 3 finite numbers");
+  if (!all_finite(b.rotation)) throw InputError(source, place(), "rotation must be 4 finite numbers");
+  if (!std::isfinite(b.score)) throw InputError(source, place(), "tracking_score must be a finite number");
+}
+
+}  // namespace
+
+void validate_tracking_results(const TrackingResults& results, const GroundTruth& gt, const EvalConfig& cfg,
+                               const std::string& source) {
+  std::size_t total = 0;
+  for (const auto& [token, boxes] : results.samples) {
+    const bool in_split = gt.find(token).has_value();
+    if (!in_split && !gt.custom_split) {
+      throw InputError(source, "sample " + token, "sample token is not in split '" + gt.split + "'");
+    }
+    if (!in_split) continue;  // custom splits: samples outside the split are not read
+    if (boxes.size() > cfg.max_boxes_per_sample) {
+      throw InputError(source, "sample " + token,
+                       std::to_string(boxes.size()) + " boxes; at most " + std::to_string(cfg.max_boxes_per_sample) +
+                           " per sample are allowed");
+    }
+    for (std::size_t i = 0; i < boxes.size(); ++i) check_box(boxes[i], source, token, i);
+    total += boxes.size();
+  }
+  for (const auto& scene : gt.scenes) {
+    for (const auto& s : scene.samples) {
+      if (!results.samples.count(s.token)) {
+        throw InputError(source, "sample " + s.token,
+                         "sample of split '" + gt.split + "' (scene " + scene.name + ") is missing from the results");
+      }
+    }
+  }
+  if (total == 0) throw InputError(source, "results", "the results contain no box at all");
+}
+
+TrackingResults load_tracking_results(const std::filesystem::path& path, const GroundTruth& gt,
+                                      const EvalConfig& cfg) {
+  io::SubmissionReaderOptions opts;
+  opts.kind = io::SubmissionKind::tracking;
+  io::SubmissionReader reader(path, opts);
+  const std::string source = path.string();
+  if (!reader.meta_json()) throw InputError(source, "meta", "missing \"meta\" object");
+  TrackingResults results;
+  results.meta_json = *reader.meta_json();
+  results.samples.reserve(reader.samples().size());
+  for (const auto& slice : reader.samples()) {
+    if (!gt.find(slice.token)) {
+      if (gt.custom_split) continue;
+      throw InputError(source, "sample " + slice.token, "sample token is not in split '" + gt.split + "'");
+    }
+    const auto boxes = reader.read(slice);
+    if (boxes.size() > cfg.max_boxes_per_sample) {
+      throw InputError(source, "sample " + slice.token,
+                       std::to_string(boxes.size()) + " boxes; at most " + std::to_string(cfg.max_boxes_per_sample) +
+                           " per sample are allowed");
+    }
+    auto& out = results.samples[slice.token];
+    out.reserve(boxes.size());
+    for (const auto& b : boxes) {
+      TrackBox t;
+      t.translation = b.translation;
+      t.size = b.size;
+      t.rotation = b.rotation;
+      t.velocity = b.velocity;
+      t.tracking_id = std::string(b.tracking_id);
+      t.name = b.name;
+      t.score = b.score;
+      out.push_back(std::move(t));
+    }
+  }
+  validate_tracking_results(results, gt, cfg, source);
+  return results;
+}
+
+}  // namespace scoretrack::eval
