@@ -3,6 +3,10 @@
 #include <array>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace scoretrack::io {
 namespace {
 
@@ -17,6 +21,57 @@ constexpr auto kStructural = make_structural_table();
 
 std::size_t ValueEndFinder::feed(const char* data, std::size_t size) {
   std::size_t i = 0;
+#if defined(__SSE2__)
+  // 16 bytes at a time: a bit mask of the bytes that can change the state, then one step per set bit.
+  // Numbers dominate the text, so most bytes are skipped without a branch.
+  const __m128i quote = _mm_set1_epi8('"');
+  const __m128i backslash = _mm_set1_epi8('\\');
+  const __m128i open_a = _mm_set1_epi8('[');
+  const __m128i close_a = _mm_set1_epi8(']');
+  const __m128i open_o = _mm_set1_epi8('{');
+  const __m128i close_o = _mm_set1_epi8('}');
+  if (escaped_ && i < size) {
+    escaped_ = false;
+    ++i;
+  }
+  while (i + 16 <= size) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(data + i));
+    const __m128i special = _mm_or_si128(
+        _mm_or_si128(_mm_cmpeq_epi8(v, quote), _mm_cmpeq_epi8(v, backslash)),
+        _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(v, open_a), _mm_cmpeq_epi8(v, close_a)),
+                     _mm_or_si128(_mm_cmpeq_epi8(v, open_o), _mm_cmpeq_epi8(v, close_o))));
+    auto mask = static_cast<unsigned>(_mm_movemask_epi8(special));
+    while (mask != 0) {
+      const int bit = __builtin_ctz(mask);
+      mask &= mask - 1;
+      const char c = data[i + static_cast<std::size_t>(bit)];
+      if (in_string_) {
+        if (c == '\\') {
+          if (bit == 15) escaped_ = true;
+          else mask &= ~(1u << (bit + 1));  // the escaped byte cannot end the string
+        } else if (c == '"') {
+          in_string_ = false;
+        }
+        continue;
+      }
+      switch (c) {
+        case '"': in_string_ = true; break;
+        case '[':
+        case '{': ++depth_; break;
+        case ']':
+        case '}':
+          if (--depth_ == 0) return i + static_cast<std::size_t>(bit) + 1;
+          break;
+        default: break;  // a backslash outside a string: the parser will reject the slice
+      }
+    }
+    i += 16;
+    if (escaped_ && i < size) {
+      escaped_ = false;
+      ++i;
+    }
+  }
+#endif
   while (i < size) {
     if (in_string_) {
       if (escaped_) {

@@ -54,7 +54,16 @@ void read_exact(int fd, char* out, std::uint64_t offset, std::size_t size, const
 // Sequential reader of the top-level structure in fixed-size blocks.
 class BlockScanner {
  public:
-  BlockScanner(int fd, std::size_t block, std::string file) : fd_(fd), buf_(block), file_(std::move(file)) {}
+  BlockScanner(int fd, std::size_t block, std::string file)
+      : fd_(fd), buf_(block + simdjson::SIMDJSON_PADDING), file_(std::move(file)) {}
+
+  // While a mark is set, refills keep the bytes from the mark on, so that a whole value can be parsed in
+  // place from the buffer (which always has simdjson's padding after its data).
+  void set_mark() { mark_ = pos_; marked_ = true; }
+  void clear_mark() { marked_ = false; }
+  const char* marked_data() const { return buf_.data() + mark_; }
+  std::size_t marked_size() const { return pos_ - mark_; }
+  std::size_t capacity_after_mark() const { return buf_.size() - mark_; }
 
   std::uint64_t offset() const { return base_ + pos_; }
   std::string where() const { return "byte " + std::to_string(offset()); }
@@ -156,13 +165,22 @@ class BlockScanner {
 
  private:
   bool refill() {
-    base_ += end_;
-    pos_ = end_ = 0;
+    std::size_t keep_from = end_;
+    if (marked_) keep_from = mark_;
+    const std::size_t kept = end_ - keep_from;
+    if (kept > 0) std::memmove(buf_.data(), buf_.data() + keep_from, kept);
+    base_ += keep_from;
+    pos_ -= keep_from;
+    mark_ -= marked_ ? keep_from : 0;
+    end_ = kept;
+    const std::size_t data_capacity = buf_.size() - simdjson::SIMDJSON_PADDING;
+    if (end_ >= data_capacity / 2) buf_.resize(2 * buf_.size());  // one value larger than the block
     for (;;) {
-      const ssize_t n = ::read(fd_, buf_.data(), buf_.size());
+      const std::size_t room = buf_.size() - simdjson::SIMDJSON_PADDING - end_;
+      const ssize_t n = ::read(fd_, buf_.data() + end_, room);
       if (n < 0 && errno == EINTR) continue;
       if (n < 0) throw InputError(file_, where(), std::string("read failed: ") + std::strerror(errno));
-      end_ = static_cast<std::size_t>(n);
+      end_ += static_cast<std::size_t>(n);
       return n > 0;
     }
   }
@@ -173,6 +191,8 @@ class BlockScanner {
   std::uint64_t base_ = 0;
   std::size_t pos_ = 0;
   std::size_t end_ = 0;
+  std::size_t mark_ = 0;
+  bool marked_ = false;
 };
 
 }  // namespace
@@ -188,6 +208,16 @@ struct SubmissionReader::Impl {
 
 SubmissionReader::SubmissionReader(std::filesystem::path path, SubmissionReaderOptions options)
     : path_(std::move(path)), options_(options), impl_(std::make_unique<Impl>(path_)) {
+  scan(nullptr);
+}
+
+SubmissionReader::SubmissionReader(std::filesystem::path path, SubmissionReaderOptions options,
+                                   const ScanVisitor& visitor)
+    : path_(std::move(path)), options_(options), impl_(std::make_unique<Impl>(path_)) {
+  scan(&visitor);
+}
+
+void SubmissionReader::scan(const ScanVisitor* visitor) {
   struct stat st {};
   if (::fstat(impl_->fd.get(), &st) != 0) throw InputError(path_.string(), "", "cannot stat");
   file_size_ = static_cast<std::uint64_t>(st.st_size);
@@ -222,13 +252,19 @@ SubmissionReader::SubmissionReader(std::filesystem::path path, SubmissionReaderO
             if (scan.peek() != '[') {
               scan.fail("sample " + token + ": expected an array of boxes");
             }
-            const std::uint64_t start = scan.skip_value();
             if (impl_->index.count(token)) {
               throw InputError(path_.string(), "byte " + std::to_string(key_offset),
                                "duplicate sample token " + token);
             }
+            const bool now = visitor && visitor->parse_now(token);
+            if (now) scan.set_mark();
+            const std::uint64_t start = scan.skip_value();
             impl_->index.emplace(token, samples_.size());
             samples_.push_back({std::move(token), start, scan.offset() - start});
+            if (now) {
+              visitor->on_parsed(samples_.back(), parse(scan.marked_data(), scan.marked_size(), samples_.back()));
+              scan.clear_mark();
+            }
             scan.skip_ws();
             const char sep = scan.next();
             if (sep == '}') break;
@@ -293,6 +329,12 @@ std::span<const SubmissionBox> SubmissionReader::read(const SampleSlice& sample)
   const std::size_t len = static_cast<std::size_t>(sample.length);
   if (impl.slice.size() < len + simdjson::SIMDJSON_PADDING) impl.slice.resize(len + simdjson::SIMDJSON_PADDING);
   read_exact(impl.fd.get(), impl.slice.data(), sample.offset, len, path_.string());
+  return parse(impl.slice.data(), len, sample);
+}
+
+// `data` must be followed by simdjson::SIMDJSON_PADDING readable bytes.
+std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::size_t len, const SampleSlice& sample) {
+  auto& impl = *impl_;
   impl.boxes.clear();
 
   const bool tracking = options_.kind == SubmissionKind::tracking;
@@ -303,7 +345,7 @@ std::span<const SubmissionBox> SubmissionReader::read(const SampleSlice& sample)
 
   // The DOM of one sample (a few hundred kB at most); simdjson picks the best kernel at run time.
   simdjson::dom::element doc;
-  if (auto err = impl.parser.parse(impl.slice.data(), len, false).get(doc)) {
+  if (auto err = impl.parser.parse(data, len, false).get(doc)) {
     throw InputError(path_.string(), "sample " + sample.token + " (array at byte " + std::to_string(sample.offset) + ")",
                      std::string("malformed JSON: ") + simdjson::error_message(err));
   }

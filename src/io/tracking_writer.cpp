@@ -2,9 +2,9 @@
 
 namespace scoretrack::io {
 
-TrackingWriter::TrackingWriter(const std::filesystem::path& target, std::string_view meta_json)
-    : file_(target), json_([this](std::string_view bytes) { file_.write(bytes); }) {
-  json_.raw("{\"meta\": ").raw(meta_json).raw(", \"results\": {");
+TrackingWriter::TrackingWriter(const std::filesystem::path& target)
+    : file_(target), json_([this](std::string& block) { file_.submit(block); }) {
+  json_.raw("{\"results\": {");
 }
 
 void TrackingWriter::begin_sample(std::string_view token) {
@@ -33,10 +33,10 @@ void TrackingWriter::box(const Box& b, std::string_view tracking_id) {
 
 void TrackingWriter::end_sample() { json_.raw(']'); }
 
-void TrackingWriter::finish() {
-  json_.raw("}}\n");
+void TrackingWriter::finish(std::string_view meta_json) {
+  json_.raw("}, \"meta\": ").raw(meta_json).raw("}\n");
   json_.flush();
-  file_.commit();
+  file_.finish();
 }
 
 }  // namespace scoretrack::io

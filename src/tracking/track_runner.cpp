@@ -13,58 +13,45 @@
 
 namespace scoretrack::tracking {
 
-TrackRunStats run_tracker(const TrackerConfig& config, const std::vector<io::Frame>& frames,
-                          const std::function<std::span<const Box>(const io::Frame&, bool& found)>& detections_for,
-                          const FrameSink& sink, const std::function<void(std::size_t, std::size_t)>& progress) {
-  TrackRunStats stats;
-  PointTracker tracker(config);
-  double last_timestamp = 0;
-  std::vector<TrackOutput> limited;
-  std::vector<std::size_t> order;
-  std::vector<bool> id_written;
-  const auto limit = static_cast<std::size_t>(config.max_boxes_per_sample);
-  for (std::size_t f = 0; f < frames.size(); ++f) {
-    const io::Frame& frame = frames[f];
-    if (frame.first) {
-      tracker.reset();
-      last_timestamp = frame.timestamp;
-      ++stats.scenes;
-    }
-    const double lag = frame.timestamp - last_timestamp;
-    last_timestamp = frame.timestamp;
-    bool found = true;
-    const auto dets = detections_for(frame, found);
-    if (!found) ++stats.frames_without_detections;
-    stats.detections_read += dets.size();
-    const auto& out = tracker.step(dets, lag);
-    std::span<const TrackOutput> written(out);
-    if (out.size() > limit) {
-      // Keep the highest scores, in their original order (stable on ties).
-      order.resize(out.size());
-      std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(),
-                       [&](std::size_t a, std::size_t b) { return out[a].box.score > out[b].box.score; });
-      order.resize(limit);
-      std::sort(order.begin(), order.end());
-      limited.clear();
-      for (std::size_t i : order) limited.push_back(out[i]);
-      stats.boxes_dropped_over_limit += out.size() - limit;
-      ++stats.samples_over_limit;
-      written = limited;
-    }
-    for (const auto& b : written) {
-      if (b.id >= id_written.size()) id_written.resize(std::max<std::size_t>(2 * id_written.size(), b.id + 1));
-      if (!id_written[b.id]) {
-        id_written[b.id] = true;
-        ++stats.tracks;
-      }
-    }
-    stats.boxes_written += written.size();
-    sink(frame, written);
-    ++stats.frames;
-    if (progress) progress(f + 1, frames.size());
+FrameLoop::FrameLoop(const TrackerConfig& config, FrameSink sink)
+    : tracker_(config), sink_(std::move(sink)), limit_(static_cast<std::size_t>(config.max_boxes_per_sample)) {}
+
+void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool found) {
+  if (frame.first) {
+    tracker_.reset();
+    last_timestamp_ = frame.timestamp;
+    ++stats_.scenes;
   }
-  return stats;
+  const double lag = frame.timestamp - last_timestamp_;
+  last_timestamp_ = frame.timestamp;
+  if (!found) ++stats_.frames_without_detections;
+  stats_.detections_read += dets.size();
+  const auto& out = tracker_.step(dets, lag);
+  std::span<const TrackOutput> written(out);
+  if (out.size() > limit_) {
+    // Keep the highest scores, in their original order (stable on ties).
+    order_.resize(out.size());
+    std::iota(order_.begin(), order_.end(), 0);
+    std::stable_sort(order_.begin(), order_.end(),
+                     [&](std::size_t a, std::size_t b) { return out[a].box.score > out[b].box.score; });
+    order_.resize(limit_);
+    std::sort(order_.begin(), order_.end());
+    limited_.clear();
+    for (std::size_t i : order_) limited_.push_back(out[i]);
+    stats_.boxes_dropped_over_limit += out.size() - limit_;
+    ++stats_.samples_over_limit;
+    written = limited_;
+  }
+  for (const auto& b : written) {
+    if (b.id >= id_written_.size()) id_written_.resize(std::max<std::size_t>(2 * id_written_.size(), b.id + 1));
+    if (!id_written_[b.id]) {
+      id_written_[b.id] = true;
+      ++stats_.tracks;
+    }
+  }
+  stats_.boxes_written += written.size();
+  sink_(frame, written);
+  ++stats_.frames;
 }
 
 std::string output_meta_json(const std::optional<std::string>& detection_meta,
@@ -94,46 +81,55 @@ std::string output_meta_json(const std::optional<std::string>& detection_meta,
 TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::path& detections,
                          const std::vector<io::Frame>& frames, const std::filesystem::path& output,
                          const TrackRunOptions& options) {
-  io::SubmissionReader reader(detections, {.kind = io::SubmissionKind::detection});
-  spdlog::debug("{}: {} samples indexed", detections.string(), reader.samples().size());
-
   std::unordered_set<std::string_view> frame_tokens;
   frame_tokens.reserve(frames.size());
   for (const auto& f : frames) frame_tokens.insert(f.token);
-  std::size_t extra = 0;
-  for (const auto& s : reader.samples()) {
-    if (frame_tokens.count(s.token)) continue;
-    if (!options.ignore_extra_samples) {
-      throw InputError(detections.string(), "sample " + s.token,
-                       "not in the frame list (use --ignore-extra-samples to skip such samples)");
-    }
-    ++extra;
-  }
 
-  const std::string meta = output_meta_json(reader.meta_json(), options.meta_overrides, detections.string());
-  io::TrackingWriter writer(output, meta);
-  std::vector<Box> boxes;
+  std::optional<io::TrackingWriter> writer;
   char id_text[24];
-  auto detections_for = [&](const io::Frame& frame, bool& found) -> std::span<const Box> {
-    boxes.clear();
-    const auto* slice = reader.find(frame.token);
-    found = slice != nullptr;
-    if (slice) {
-      for (const auto& b : reader.read(*slice)) boxes.push_back(b);
-    }
-    return boxes;
-  };
   auto sink = [&](const io::Frame& frame, std::span<const TrackOutput> written) {
-    writer.begin_sample(frame.token);
+    writer->begin_sample(frame.token);
     for (const auto& t : written) {
       const auto r = std::to_chars(id_text, id_text + sizeof id_text, t.id);
-      writer.box(t.box, std::string_view(id_text, static_cast<std::size_t>(r.ptr - id_text)));
+      writer->box(t.box, std::string_view(id_text, static_cast<std::size_t>(r.ptr - id_text)));
     }
-    writer.end_sample();
+    writer->end_sample();
   };
-  TrackRunStats stats = run_tracker(config, frames, detections_for, sink, options.progress);
+  FrameLoop loop(config, sink);
+  std::vector<Box> boxes;
+  std::size_t next = 0;
+  auto run_frame = [&](std::span<const io::SubmissionBox> parsed, bool found) {
+    boxes.assign(parsed.begin(), parsed.end());
+    loop.process(frames[next], boxes, found);
+    ++next;
+    if (options.progress) options.progress(next, frames.size());
+  };
+
+  // Samples that come in frame order are tracked during the scan itself (one read of the file); the
+  // rest are read back by offset afterwards.
+  io::ScanVisitor visitor;
+  visitor.parse_now = [&](std::string_view token) {
+    if (!frame_tokens.count(token) && !options.ignore_extra_samples) {
+      throw InputError(detections.string(), "sample " + std::string(token),
+                       "not in the frame list (use --ignore-extra-samples to skip such samples)");
+    }
+    return next < frames.size() && frames[next].token == token;
+  };
+  visitor.on_parsed = [&](const io::SampleSlice&, std::span<const io::SubmissionBox> parsed) { run_frame(parsed, true); };
+
+  writer.emplace(output);
+  io::SubmissionReader reader(detections, io::SubmissionReaderOptions{.kind = io::SubmissionKind::detection}, visitor);
+  std::size_t extra = 0;
+  for (const auto& s : reader.samples()) extra += frame_tokens.count(s.token) ? 0 : 1;
+  for (; next < frames.size();) {
+    const auto* slice = reader.find(frames[next].token);
+    if (slice) run_frame(reader.read(*slice), true);
+    else run_frame({}, false);
+  }
+  TrackRunStats stats = loop.stats();
   stats.extra_samples = extra;
-  writer.finish();
+  // "meta" is written last, as CenterPoint does: it is only known once the whole input was scanned.
+  writer->finish(output_meta_json(reader.meta_json(), options.meta_overrides, detections.string()));
   return stats;
 }
 

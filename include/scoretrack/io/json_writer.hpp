@@ -12,7 +12,9 @@ namespace scoretrack::io {
 
 class JsonWriter {
  public:
-  using Sink = std::function<void(std::string_view)>;
+  // Receives each full block. A sink may take the bytes by swapping the string with an empty one (as
+  // BackgroundWriter does); callables taking std::string_view work too.
+  using Sink = std::function<void(std::string&)>;
 
   explicit JsonWriter(Sink sink, std::size_t block = 1 << 20) : sink_(std::move(sink)), block_(block) {
     buf_.reserve(block_ + 4096);
@@ -54,6 +56,7 @@ class JsonWriter {
   void flush() {
     if (!buf_.empty()) sink_(buf_);
     buf_.clear();
+    if (buf_.capacity() < block_) buf_.reserve(block_ + 4096);
   }
 
  private:

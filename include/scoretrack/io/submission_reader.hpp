@@ -5,6 +5,7 @@
 // parses one sample's slice with simdjson in a reused padded buffer.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -35,7 +36,14 @@ struct SubmissionReaderOptions {
   // writes slightly unnormalised ones) are normalised. A negative value disables check and normalisation.
   double rotation_norm_tolerance = 1e-2;
   // Velocity NaN cannot be expressed in standard JSON; the flag exists for a lenient future reader.
-  std::size_t block_size = 16u << 20;
+  std::size_t block_size = 1u << 20;  // small enough to stay in cache: fresh memory is costly to touch
+};
+
+// Lets a caller consume samples during the scan itself: samples it wants now are parsed straight from
+// the scan buffer, so files whose sample order matches the caller's order are read only once.
+struct ScanVisitor {
+  std::function<bool(std::string_view token)> parse_now;
+  std::function<void(const SampleSlice& sample, std::span<const SubmissionBox> boxes)> on_parsed;
 };
 
 class SubmissionReader {
@@ -43,6 +51,8 @@ class SubmissionReader {
   // Scans the file; throws InputError (file, byte offset) for malformed structure, a missing "results"
   // object, duplicate sample tokens or an empty file.
   explicit SubmissionReader(std::filesystem::path path, SubmissionReaderOptions options = {});
+  // As above, offering every sample to `visitor` while scanning.
+  SubmissionReader(std::filesystem::path path, SubmissionReaderOptions options, const ScanVisitor& visitor);
   SubmissionReader(const SubmissionReader&) = delete;
   SubmissionReader& operator=(const SubmissionReader&) = delete;
   SubmissionReader(SubmissionReader&&) noexcept;
@@ -66,6 +76,8 @@ class SubmissionReader {
 
  private:
   struct Impl;
+  void scan(const ScanVisitor* visitor);
+  std::span<const SubmissionBox> parse(const char* data, std::size_t size, const SampleSlice& sample);
   std::filesystem::path path_;
   SubmissionReaderOptions options_;
   std::uint64_t file_size_ = 0;

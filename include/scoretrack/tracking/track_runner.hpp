@@ -35,11 +35,24 @@ struct TrackRunStats {
 // Receives each frame's written boxes (e.g. to write a file, or to feed an in-memory evaluation).
 using FrameSink = std::function<void(const io::Frame& frame, std::span<const TrackOutput> boxes)>;
 
-// Runs the tracker over `frames`; `detections_for` yields a frame's detections (empty if none).
-// Applies the per-sample box limit (highest scores kept) before the sink sees the boxes.
-TrackRunStats run_tracker(const TrackerConfig& config, const std::vector<io::Frame>& frames,
-                          const std::function<std::span<const Box>(const io::Frame&, bool& found)>& detections_for,
-                          const FrameSink& sink, const std::function<void(std::size_t, std::size_t)>& progress = {});
+// The per-frame loop: resets at scene starts, computes the lag, steps the tracker, applies the
+// per-sample box limit (highest scores kept) and hands the boxes to the sink. Frames are pushed in order.
+class FrameLoop {
+ public:
+  FrameLoop(const TrackerConfig& config, FrameSink sink);
+  void process(const io::Frame& frame, std::span<const Box> detections, bool found);
+  const TrackRunStats& stats() const { return stats_; }
+
+ private:
+  PointTracker tracker_;
+  FrameSink sink_;
+  std::size_t limit_;
+  double last_timestamp_ = 0;
+  TrackRunStats stats_;
+  std::vector<TrackOutput> limited_;
+  std::vector<std::size_t> order_;
+  std::vector<bool> id_written_;
+};
 
 // The whole `track` command: reads DETECTIONS, writes OUTPUT atomically.
 TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::path& detections,

@@ -1,0 +1,25 @@
+#pragma once
+// Runs the scoretrack binary the way a user does and captures what it prints.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+namespace scoretrack::testing {
+
+struct CommandResult {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+
+inline CommandResult run(const std::string& args) {
+  const std::string cmd = std::string(SCORETRACK_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+}  // namespace scoretrack::testing

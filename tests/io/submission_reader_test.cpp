@@ -1,0 +1,129 @@
+#include "scoretrack/io/submission_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include "scoretrack/core/error.hpp"
+#include "test_files.hpp"
+
+namespace scoretrack::io {
+namespace {
+
+using scoretrack::testing::TempDir;
+
+std::string det(const std::string& extra_or_override = "", const std::string& name = "car") {
+  std::string box = R"({"sample_token": "s1", "translation": [1.5, 2.5, 0.5], "size": [2, 4.5, 1.6], )"
+                    R"("rotation": [1, 0, 0, 0], "velocity": [0.5, -1], "detection_name": ")" +
+                    name + R"(", "detection_score": 0.75, "attribute_name": "vehicle.moving")";
+  return box + extra_or_override + "}";
+}
+
+std::string file_with(const std::string& boxes) {
+  return R"({"results": {"s1": [)" + boxes + R"(], "s2": []}, "meta": {"use_lidar": true}})";
+}
+
+// The message of the InputError thrown while reading all samples of `content`.
+std::string error_of(const std::string& content) {
+  TempDir dir;
+  const auto path = dir.write("d.json", content);
+  try {
+    SubmissionReader r(path);
+    for (const auto& s : r.samples()) r.read(s);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SubmissionReader, IndexesSamplesAndParsesBoxes) {
+  TempDir dir;
+  const auto path = dir.write("d.json", file_with(det() + ", " + det("", "barrier")));
+  SubmissionReader r(path);
+  ASSERT_EQ(r.samples().size(), 2u);
+  EXPECT_EQ(r.samples()[0].token, "s1");
+  ASSERT_TRUE(r.meta_json().has_value());
+  EXPECT_EQ(*r.meta_json(), R"({"use_lidar": true})");
+  const auto boxes = r.read(*r.find("s1"));
+  ASSERT_EQ(boxes.size(), 2u);
+  EXPECT_DOUBLE_EQ(boxes[0].translation[1], 2.5);
+  EXPECT_DOUBLE_EQ(boxes[0].size[1], 4.5);
+  EXPECT_DOUBLE_EQ(boxes[0].velocity[1], -1.0);
+  EXPECT_DOUBLE_EQ(boxes[0].score, 0.75);
+  EXPECT_EQ(boxes[1].name, ObjectClass::barrier);
+  EXPECT_TRUE(r.read(*r.find("s2")).empty());
+  EXPECT_EQ(r.find("nope"), nullptr);
+}
+
+TEST(SubmissionReader, SamplesLargerThanTheScanBlockAreParsedInPlaceAndByOffset) {
+  std::string boxes;
+  for (int i = 0; i < 400; ++i) boxes += (i ? ", " : "") + det();
+  TempDir dir;
+  const auto path = dir.write("d.json", file_with(boxes));
+  std::size_t parsed_now = 0;
+  ScanVisitor v;
+  v.parse_now = [](std::string_view token) { return token == "s1"; };
+  v.on_parsed = [&](const SampleSlice&, std::span<const SubmissionBox> b) { parsed_now = b.size(); };
+  SubmissionReader r(path, {.block_size = 1000}, v);
+  EXPECT_EQ(parsed_now, 400u);
+  EXPECT_EQ(r.read(*r.find("s1")).size(), 400u);
+}
+
+TEST(SubmissionReader, NormalisesSlightlyUnnormalisedRotations) {
+  TempDir dir;
+  const auto path = dir.write("d.json", file_with(det(R"(, "rotation": [0.6, 0, 0, 0.8000001])")));
+  SubmissionReader r(path);
+  const auto q = r.read(r.samples()[0])[0].rotation;
+  EXPECT_NEAR(q[0] * q[0] + q[3] * q[3], 1.0, 1e-15);
+}
+
+TEST(SubmissionReader, ErrorsNameFileSampleAndBox) {
+  const auto msg = error_of(file_with(det() + ", " + det(R"(, "size": [1, -2, 1])")));
+  EXPECT_NE(msg.find("d.json"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("sample s1, box 1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("negative size"), std::string::npos) << msg;
+}
+
+TEST(SubmissionReader, RejectsEachKindOfBadBox) {
+  EXPECT_NE(error_of(file_with(det(R"(, "rotation": [2, 0, 0, 0])"))).find("norm"), std::string::npos);
+  EXPECT_NE(error_of(file_with(det("", "plane"))).find("unknown class name \"plane\""), std::string::npos);
+  EXPECT_NE(error_of(file_with(det(R"(, "translation": [1, 2])"))).find("3 elements"), std::string::npos);
+  EXPECT_NE(error_of(file_with(det(R"(, "translation": [1, "2", 3])"))).find("numbers"), std::string::npos);
+  EXPECT_NE(error_of(file_with(det(R"(, "detection_score": "high")"))).find("detection_score"), std::string::npos);
+  EXPECT_NE(error_of(file_with(R"({"translation": [1, 2, 3]})")).find("missing field \"size\""), std::string::npos);
+  EXPECT_NE(error_of(file_with(R"([1, 2])")).find("JSON object"), std::string::npos);
+  EXPECT_NE(error_of(file_with(det(R"(, "velocity": [NaN, 0])"))).find("malformed JSON"), std::string::npos);
+  EXPECT_NE(error_of(file_with(det(R"(, "velocity": [1e999, 0])"))).find("sample s1"), std::string::npos);
+}
+
+TEST(SubmissionReader, RejectsBadFileStructureWithAByteOffset) {
+  EXPECT_NE(error_of("").find("empty file"), std::string::npos);
+  EXPECT_NE(error_of("   \n").find("empty file"), std::string::npos);
+  EXPECT_NE(error_of(R"({"meta": {}})").find("no \"results\""), std::string::npos);
+  EXPECT_NE(error_of(R"({"results": {"s1": [], "s1": []}})").find("duplicate sample token s1"), std::string::npos);
+  const auto truncated = error_of(R"({"results": {"s1": [{"a": 1}, )");
+  EXPECT_NE(truncated.find("unexpected end of file"), std::string::npos) << truncated;
+  EXPECT_NE(truncated.find("byte"), std::string::npos) << truncated;
+  EXPECT_NE(error_of(R"({"results": {"s1": 5}})").find("expected an array"), std::string::npos);
+  EXPECT_NE(error_of(R"({"results": {"s1": []}} x)").find("unexpected data"), std::string::npos);
+  // Mismatched brackets: either the scan or the parse of the slice rejects it, with a byte offset.
+  EXPECT_NE(error_of(R"({"results": {"s1": [{]}})").find("byte"), std::string::npos);
+  EXPECT_NE(error_of(R"({"results": {"s1": [{]]}})").find("malformed JSON"), std::string::npos);
+}
+
+TEST(SubmissionReader, TrackingKindReadsIdsAndOnlyTrackingClasses) {
+  TempDir dir;
+  const std::string box = R"({"sample_token": "s1", "translation": [1, 2, 3], "size": [1, 1, 1], "rotation": [1, 0, 0, 0], )"
+                          R"("velocity": [0, 0], "tracking_id": "7", "tracking_name": "car", "tracking_score": 0.5})";
+  const auto path = dir.write("t.json", file_with(box));
+  SubmissionReader r(path, {.kind = SubmissionKind::tracking});
+  const auto b = r.read(r.samples()[0]);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(b[0].tracking_id, "7");
+  const auto bad = dir.write("b.json", file_with(R"({"sample_token": "s1", "translation": [1, 2, 3], "size": [1, 1, 1], )"
+                                                 R"("rotation": [1, 0, 0, 0], "velocity": [0, 0], "tracking_id": "7", )"
+                                                 R"("tracking_name": "barrier", "tracking_score": 0.5})"));
+  SubmissionReader rb(bad, {.kind = SubmissionKind::tracking});
+  EXPECT_THROW(rb.read(rb.samples()[0]), InputError);
+}
+
+}  // namespace
+}  // namespace scoretrack::io
