@@ -1,5 +1,6 @@
 #include "scoretrack/persist/object_map.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include "scoretrack/persist/object_integrity_score.hpp"
@@ -18,8 +19,19 @@ const char* to_string(AssociationAction action) {
   return "?";
 }
 
-ObjectMap::ObjectMap(OisConfig config) : config_(std::move(config)), index_(config_.grid_cell_size) {
-  validate(config_);
+ObjectMap::ObjectMap(OisConfig config, NeighbourSearch search)
+    : config_(std::move(config)), search_(search), index_((validate(config_), config_.grid_cell_size)) {}
+
+std::vector<std::uint32_t> ObjectMap::nearest(const Eigen::Vector3d& position) const {
+  if (search_ == NeighbourSearch::hash_grid) return index_.k_nearest(position, config_.k_nearest);
+  std::vector<std::pair<double, std::uint32_t>> all;
+  all.reserve(objects_.size());
+  for (const auto& o : objects_) all.emplace_back((o.world.center - position).squaredNorm(), o.id);
+  const std::size_t n = std::min(config_.k_nearest, all.size());
+  std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n), all.end());
+  std::vector<std::uint32_t> ids(n);
+  for (std::size_t i = 0; i < n; ++i) ids[i] = all[i].second;
+  return ids;
 }
 
 FrameAssociations ObjectMap::integrate(const OisFrame& frame, std::size_t frame_index) {
@@ -35,7 +47,7 @@ FrameAssociations ObjectMap::integrate(const OisFrame& frame, std::size_t frame_
     Association a;
     a.detection = d;
     a.s_obj = s_obj;
-    const auto candidates = index_.k_nearest(position, config_.k_nearest);
+    const auto candidates = nearest(position);
     a.candidates = candidates.size();
     double best_iou = -1.0;
     std::uint32_t best_id = 0;

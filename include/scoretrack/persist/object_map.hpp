@@ -58,9 +58,13 @@ struct FrameAssociations {
   std::vector<Association> associations;
 };
 
+// How the k nearest stored objects are found: the hash grid, or a linear scan (the reference for tests and
+// the benchmark's baseline). Both give the same candidates in the same order.
+enum class NeighbourSearch { hash_grid, linear_scan };
+
 class ObjectMap {
  public:
-  explicit ObjectMap(OisConfig config);
+  explicit ObjectMap(OisConfig config, NeighbourSearch search = NeighbourSearch::hash_grid);
 
   // Associates every detection of the frame in input order; objects created or replaced by an earlier
   // detection of the same frame are candidates for the later ones.
@@ -70,7 +74,10 @@ class ObjectMap {
   const OisConfig& config() const { return config_; }
 
  private:
+  std::vector<std::uint32_t> nearest(const Eigen::Vector3d& position) const;
+
   OisConfig config_;
+  NeighbourSearch search_;
   std::vector<ObjectRecord> objects_;  // index == id
   SpatialHashGrid index_;
 };

@@ -1,0 +1,130 @@
+// End to end: the simulated OIS scenes through the scoretrack binary.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "scoretrack/persist/ois_simulation.hpp"
+
+namespace scoretrack::persist {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run(const std::string& args, const fs::path& out) {
+  const std::string cmd = std::string(SCORETRACK_BINARY) + " " + args + " > " +
+                          (out / "stdout.txt").string() + " 2> " + (out / "stderr.txt").string();
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class PersistCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("persist_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    simulate_ois(dir_, 42);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string p(const char* name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(PersistCli, SimulatedScenesProduceAMapALogAndAReport) {
+  ASSERT_EQ(run("persist --input " + p("ois_frames.json") + " --output " + p("map.json") + " --log " +
+                    p("log.json") + " --config " + SCORETRACK_SOURCE_DIR + "/configs/ois.json --eval " +
+                    p("ois_ground_truth.json") + " --eval-json " + p("eval.json"),
+                dir_),
+            0)
+      << slurp(dir_ / "stderr.txt");
+  const auto frames = nlohmann::json::parse(slurp(dir_ / "ois_frames.json"));
+  const auto map = nlohmann::json::parse(slurp(dir_ / "map.json"));
+  const auto log = nlohmann::json::parse(slurp(dir_ / "log.json"));
+  const auto eval = nlohmann::json::parse(slurp(dir_ / "eval.json"));
+  ASSERT_EQ(map["sequences"].size(), frames["sequences"].size());
+  ASSERT_EQ(frames["sequences"].size(), 4u);
+  for (std::size_t s = 0; s < frames["sequences"].size(); ++s) {
+    const auto& in_frames = frames["sequences"][s]["frames"];
+    const auto& log_frames = log["sequences"][s]["frames"];
+    ASSERT_EQ(log_frames.size(), in_frames.size());
+    std::size_t created = 0;
+    for (std::size_t f = 0; f < in_frames.size(); ++f) {
+      ASSERT_EQ(log_frames[f]["associations"].size(), in_frames[f]["detections"].size());
+      for (const auto& a : log_frames[f]["associations"]) created += a["action"] == "created";
+    }
+    // Every created association is one map object, with ids 0..n-1.
+    const auto& objects = map["sequences"][s]["objects"];
+    ASSERT_EQ(objects.size(), created);
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      EXPECT_EQ(objects[i]["id"], i);
+      EXPECT_GE(objects[i]["frames_seen"].get<int>(), 1);
+      EXPECT_GT(objects[i]["s_obj"].get<double>(), 0.0);
+      EXPECT_EQ(objects[i]["position"].size(), 3u);
+    }
+  }
+  EXPECT_GT(eval["all"]["frames"].get<int>(), 500);
+  EXPECT_EQ(eval["sequences"].size(), 4u);
+  const std::string table = slurp(dir_ / "stdout.txt");
+  EXPECT_NE(table.find("baseline"), std::string::npos) << table;
+  EXPECT_NE(table.find("0.30-0.60"), std::string::npos) << table;
+}
+
+TEST_F(PersistCli, SimulationIsDeterministicForASeed) {
+  const std::string first = slurp(dir_ / "ois_frames.json");
+  simulate_ois(dir_ / "again", 42);
+  EXPECT_EQ(slurp(dir_ / "again" / "ois_frames.json"), first);
+  EXPECT_EQ(slurp(dir_ / "again" / "ois_ground_truth.json"), slurp(dir_ / "ois_ground_truth.json"));
+  simulate_ois(dir_ / "other", 43);
+  EXPECT_NE(slurp(dir_ / "other" / "ois_frames.json"), first);
+}
+
+TEST_F(PersistCli, BadInputFailsWithThePlaceAndLeavesNoOutput) {
+  std::string text = slurp(dir_ / "ois_frames.json");
+  const auto at = text.find("\"score\": ", text.find("\"score\": ") + 1);  // the second detection
+  text.replace(at, 9, "\"score\": -");
+  std::ofstream(dir_ / "bad.json") << text;
+  EXPECT_EQ(run("persist --input " + p("bad.json") + " --output " + p("map.json") + " --log " + p("log.json"),
+                dir_),
+            3);
+  const std::string err = slurp(dir_ / "stderr.txt");
+  EXPECT_NE(err.find("bad.json"), std::string::npos) << err;
+  EXPECT_NE(err.find("frame 1 detection 0"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "map.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "log.json"));
+}
+
+TEST_F(PersistCli, BadConfigIsAConfigError) {
+  std::ofstream(dir_ / "cfg.json") << R"({"iou_treshold": 0.5})";
+  EXPECT_EQ(run("persist --input " + p("ois_frames.json") + " --output " + p("map.json") + " --config " +
+                    p("cfg.json"),
+                dir_),
+            2);
+  EXPECT_NE(slurp(dir_ / "stderr.txt").find("iou_treshold"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "map.json"));
+}
+
+TEST_F(PersistCli, BadGroundTruthLeavesNoOutput) {
+  std::ofstream(dir_ / "gt.json") << R"({"sequences": [{"name": "room", "objects": []}]})";
+  EXPECT_NE(run("persist --input " + p("ois_frames.json") + " --output " + p("map.json") + " --eval " +
+                    p("gt.json"),
+                dir_),
+            0);
+  EXPECT_NE(slurp(dir_ / "stderr.txt").find("gt.json"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "map.json"));
+}
+
+}  // namespace
+}  // namespace scoretrack::persist
