@@ -378,14 +378,14 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
         has_v = true;
       } else if (key == name_key) {
         std::string_view name;
-        if (v.get_string().get(name)) fail_box("\"" + std::string(key) + "\" must be a string");
+        if (v.get_string().get(name)) fail_box(concat("\"", key, "\" must be a string"));
         const auto cls = parse_class(name);
-        if (!cls || (tracking && !is_tracking_class(*cls))) fail_box("unknown class name \"" + std::string(name) + "\"");
+        if (!cls || (tracking && !is_tracking_class(*cls))) fail_box(concat("unknown class name \"", name, "\""));
         box.name = *cls;
         has_name = true;
       } else if (key == score_key) {
         if (v.get_double().get(box.score) || !std::isfinite(box.score)) {
-          fail_box("\"" + std::string(key) + "\" must be a finite number");
+          fail_box(concat("\"", key, "\" must be a finite number"));
         }
         has_score = true;
       } else if (tracking && key == "tracking_id") {

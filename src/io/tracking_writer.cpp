@@ -1,42 +1,106 @@
 #include "scoretrack/io/tracking_writer.hpp"
 
+#include <charconv>
+
+#include "scoretrack/io/json_writer.hpp"
+
 namespace scoretrack::io {
+namespace {
 
-TrackingWriter::TrackingWriter(const std::filesystem::path& target)
-    : file_(target), json_([this](std::string& block) { file_.submit(block); }) {
-  json_.raw("{\"results\": {");
-}
-
-void TrackingWriter::begin_sample(std::string_view token) {
-  if (!first_sample_) json_.raw(", ");
-  first_sample_ = false;
-  first_box_ = true;
-  token_ = token;
-  json_.string(token).raw(": [");
-}
-
-void TrackingWriter::box(const Box& b, std::string_view tracking_id) {
-  if (!first_box_) json_.raw(", ");
-  first_box_ = false;
+void format_box(JsonWriter& json, std::string_view token, const TrackedBox& t) {
+  const Box& b = t.box;
+  char id[24];
+  const auto r = std::to_chars(id, id + sizeof id, t.id);
   // Field order and separators as CBMOT's json.dump, so files diff cleanly against the reference.
-  json_.raw("{\"sample_token\": ").string(token_);
-  json_.raw(", \"translation\": [").number(b.translation[0]).raw(", ").number(b.translation[1]).raw(", ")
+  json.raw("{\"sample_token\": ").string(token);
+  json.raw(", \"translation\": [").number(b.translation[0]).raw(", ").number(b.translation[1]).raw(", ")
       .number(b.translation[2]);
-  json_.raw("], \"size\": [").number(b.size[0]).raw(", ").number(b.size[1]).raw(", ").number(b.size[2]);
-  json_.raw("], \"rotation\": [").number(b.rotation[0]).raw(", ").number(b.rotation[1]).raw(", ")
+  json.raw("], \"size\": [").number(b.size[0]).raw(", ").number(b.size[1]).raw(", ").number(b.size[2]);
+  json.raw("], \"rotation\": [").number(b.rotation[0]).raw(", ").number(b.rotation[1]).raw(", ")
       .number(b.rotation[2]).raw(", ").number(b.rotation[3]);
-  json_.raw("], \"velocity\": [").number(b.velocity[0]).raw(", ").number(b.velocity[1]);
-  json_.raw("], \"tracking_id\": ").string(tracking_id);
-  json_.raw(", \"tracking_name\": \"").raw(class_name(b.name)).raw("\", \"tracking_score\": ").number(b.score);
-  json_.raw('}');
+  json.raw("], \"velocity\": [").number(b.velocity[0]).raw(", ").number(b.velocity[1]);
+  json.raw("], \"tracking_id\": \"").raw(std::string_view(id, static_cast<std::size_t>(r.ptr - id)));
+  json.raw("\", \"tracking_name\": \"").raw(class_name(b.name)).raw("\", \"tracking_score\": ").number(b.score);
+  json.raw('}');
 }
 
-void TrackingWriter::end_sample() { json_.raw(']'); }
+}  // namespace
+
+TrackingWriter::TrackingWriter(const std::filesystem::path& target, std::size_t max_queued_samples)
+    : file_(target), max_queued_(max_queued_samples == 0 ? 1 : max_queued_samples), thread_([this] { run(); }) {}
+
+TrackingWriter::~TrackingWriter() {
+  {
+    std::lock_guard lock(mutex_);
+    abort_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void TrackingWriter::write_sample(std::string_view token, std::span<const TrackedBox> boxes) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < max_queued_ || error_; });
+  if (error_) std::rethrow_exception(error_);
+  Sample s;
+  if (!free_.empty()) {
+    s = std::move(free_.back());
+    free_.pop_back();
+  }
+  lock.unlock();
+  s.token.assign(token);
+  s.boxes.assign(boxes.begin(), boxes.end());
+  lock.lock();
+  queue_.push_back(std::move(s));
+  lock.unlock();
+  changed_.notify_all();
+}
+
+void TrackingWriter::run() {
+  try {
+    JsonWriter json([this](std::string_view bytes) { file_.write(bytes); });
+    json.raw("{\"results\": {");
+    bool first_sample = true;
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      changed_.wait(lock, [&] { return abort_ || done_ || !queue_.empty(); });
+      if (abort_) return;
+      if (queue_.empty()) break;  // done and drained
+      Sample s = std::move(queue_.front());
+      queue_.pop_front();
+      lock.unlock();
+      changed_.notify_all();
+      if (!first_sample) json.raw(", ");
+      first_sample = false;
+      json.string(s.token).raw(": [");
+      for (std::size_t i = 0; i < s.boxes.size(); ++i) {
+        if (i) json.raw(", ");
+        format_box(json, s.token, s.boxes[i]);
+      }
+      json.raw(']');
+      lock.lock();
+      free_.push_back(std::move(s));
+    }
+    // "meta" goes last, as CenterPoint writes it: it is only known once the whole input was scanned.
+    json.raw("}, \"meta\": ").raw(meta_).raw("}\n");
+    json.flush();
+  } catch (...) {
+    std::lock_guard lock(mutex_);
+    error_ = std::current_exception();
+    changed_.notify_all();
+  }
+}
 
 void TrackingWriter::finish(std::string_view meta_json) {
-  json_.raw("}, \"meta\": ").raw(meta_json).raw("}\n");
-  json_.flush();
-  file_.finish();
+  {
+    std::lock_guard lock(mutex_);
+    meta_ = meta_json;
+    done_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+  if (error_) std::rethrow_exception(error_);
+  file_.commit();
 }
 
 }  // namespace scoretrack::io

@@ -86,14 +86,8 @@ TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::pat
   for (const auto& f : frames) frame_tokens.insert(f.token);
 
   std::optional<io::TrackingWriter> writer;
-  char id_text[24];
   auto sink = [&](const io::Frame& frame, std::span<const TrackOutput> written) {
-    writer->begin_sample(frame.token);
-    for (const auto& t : written) {
-      const auto r = std::to_chars(id_text, id_text + sizeof id_text, t.id);
-      writer->box(t.box, std::string_view(id_text, static_cast<std::size_t>(r.ptr - id_text)));
-    }
-    writer->end_sample();
+    writer->write_sample(frame.token, written);
   };
   FrameLoop loop(config, sink);
   std::vector<Box> boxes;
@@ -128,7 +122,6 @@ TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::pat
   }
   TrackRunStats stats = loop.stats();
   stats.extra_samples = extra;
-  // "meta" is written last, as CenterPoint does: it is only known once the whole input was scanned.
   writer->finish(output_meta_json(reader.meta_json(), options.meta_overrides, detections.string()));
   return stats;
 }

@@ -2,6 +2,7 @@
 // A 3-D box as the nuScenes submissions carry it (global frame, metres; size is w, l, h; rotation is a
 // unit quaternion w, x, y, z; velocity vx, vy in m/s).
 #include <array>
+#include <cstdint>
 
 #include "scoretrack/core/classes.hpp"
 
@@ -18,6 +19,12 @@ struct Box {
   Vec2 velocity{};
   ObjectClass name = ObjectClass::car;
   double score = 0.0;
+};
+
+// A box written by a tracker: the box (box.score is the tracking score) and its track's id.
+struct TrackedBox {
+  Box box;
+  std::uint64_t id = 0;
 };
 
 }  // namespace scoretrack

@@ -3,8 +3,17 @@
 // one-line message printed by the CLI is actionable on its own.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace scoretrack {
+
+// Joins message parts. (Also sidesteps GCC 12's false -Wrestrict on chains of std::string operator+.)
+template <typename... Parts>
+std::string concat(const Parts&... parts) {
+  std::string s;
+  (s.append(std::string_view(parts)), ...);
+  return s;
+}
 
 class Error : public std::runtime_error {
  public:

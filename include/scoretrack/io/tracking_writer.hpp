@@ -1,32 +1,54 @@
 #pragma once
 // Streams a nuScenes tracking submission to disk: {"results": {token: [box, ...], ...}, "meta": {...}}.
-// The file appears under its final name only after finish().
+// Formatting and writing run on a second thread: the producer hands over each sample's boxes and goes on
+// tracking while the numbers are printed and the kernel copies them into the page cache. The file
+// appears under its final name only after finish().
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <filesystem>
-#include <memory>
+#include <mutex>
+#include <span>
 #include <string>
 #include <string_view>
+#include <thread>
+#include <vector>
 
 #include "scoretrack/core/box.hpp"
-#include "scoretrack/io/background_writer.hpp"
-#include "scoretrack/io/json_writer.hpp"
+#include "scoretrack/io/atomic_file.hpp"
 
 namespace scoretrack::io {
 
 class TrackingWriter {
  public:
-  explicit TrackingWriter(const std::filesystem::path& target);
+  explicit TrackingWriter(const std::filesystem::path& target, std::size_t max_queued_samples = 64);
+  TrackingWriter(const TrackingWriter&) = delete;
+  TrackingWriter& operator=(const TrackingWriter&) = delete;
+  ~TrackingWriter();  // without finish(): stops and removes the temporary file
 
-  void begin_sample(std::string_view token);
-  void box(const Box& box, std::string_view tracking_id);
-  void end_sample();
+  // Queues one sample (copied); blocks while the queue is full; rethrows an error of the writing thread.
+  void write_sample(std::string_view token, std::span<const TrackedBox> boxes);
+  // Writes everything queued and the meta block, then renames the file into place.
   void finish(std::string_view meta_json);
 
  private:
-  BackgroundWriter file_;
-  JsonWriter json_;
-  std::string token_;
-  bool first_sample_ = true;
-  bool first_box_ = true;
+  struct Sample {
+    std::string token;
+    std::vector<TrackedBox> boxes;
+  };
+  void run();
+
+  AtomicFile file_;
+  std::size_t max_queued_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Sample> queue_;
+  std::vector<Sample> free_;
+  bool done_ = false;
+  bool abort_ = false;
+  std::string meta_;
+  std::exception_ptr error_;
+  std::thread thread_;
 };
 
 }  // namespace scoretrack::io

@@ -23,10 +23,7 @@ struct Tracklet {
   int active = 0;  // consecutive frames in which it was matched (or activated while coasting)
 };
 
-struct TrackOutput {
-  Box box;  // box.score is the tracking_score to write
-  std::uint64_t id = 0;
-};
+using TrackOutput = TrackedBox;
 
 class PointTracker {
  public:
