@@ -83,11 +83,15 @@ void run_track(const TrackArgs& a) {
     if (!a.dataroot.empty()) throw ConfigError("give either --frames or --dataroot, not both");
     frames = io::read_frames_meta(a.frames);
   } else if (!a.dataroot.empty()) {
-    std::vector<std::string> scenes;
-    if (!a.scenes.empty()) scenes = split_list(a.scenes);
-    else if (!a.split.empty()) scenes = io::resolve_split(a.split, a.version, a.dataroot + "/" + a.version);
-    else throw ConfigError("--dataroot needs --split or --scenes");
-    frames = io::frames_from_tables(a.dataroot, a.version, scenes);
+    if (!a.scenes.empty()) {
+      frames = io::frames_from_tables(a.dataroot, a.version, split_list(a.scenes), io::SceneSelection::all_required);
+    } else if (!a.split.empty()) {
+      frames = io::frames_from_tables(a.dataroot, a.version,
+                                      io::resolve_split(a.split, a.version, a.dataroot + "/" + a.version),
+                                      io::SceneSelection::present_only);
+    } else {
+      throw ConfigError("--dataroot needs --split or --scenes");
+    }
   } else {
     throw ConfigError("track needs a frame order: --frames FILE or --dataroot DIR --split S");
   }

@@ -87,7 +87,7 @@ std::string get_string_field(simdjson::ondemand::object& obj, const char* key, c
 }  // namespace
 
 std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, const std::string& version,
-                                      const std::vector<std::string>& scene_names) {
+                                      const std::vector<std::string>& scene_names, SceneSelection selection) {
   const auto dir = dataroot / version;
   if (!std::filesystem::is_directory(dir)) throw InputError(dir.string(), "", "no such database directory");
 
@@ -152,7 +152,10 @@ std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, con
   const std::string sample_file = (dir / "sample.json").string();
   for (const auto& name : scene_names) {
     const auto it = scenes.find(name);
-    if (it == scenes.end()) throw InputError((dir / "scene.json").string(), name, "scene not in the database");
+    if (it == scenes.end()) {
+      if (selection == SceneSelection::present_only) continue;
+      throw InputError((dir / "scene.json").string(), name, "scene not in the database");
+    }
     std::string token = it->second.first_sample;
     std::string last;
     bool first = true;
@@ -178,6 +181,7 @@ std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, con
       throw InputError((dir / "scene.json").string(), name, "nbr_samples does not match the sample chain");
     }
   }
+  if (frames.empty()) throw InputError((dir / "scene.json").string(), "", "none of the selected scenes is in the database");
   validate_frames(frames, sample_file);
   return frames;
 }

@@ -79,6 +79,9 @@ TEST(FramesFromTables, RejectsBrokenChainsAndMissingTables) {
   write_tables(dir, "b9");
   EXPECT_THROW(frames_from_tables(dir.path(), "v1.0-mini", {"scene-0916"}), InputError);
   EXPECT_THROW(frames_from_tables(dir.path(), "v1.0-mini", {"scene-9999"}), InputError);
+  // A split only selects the scenes present, but must select at least one.
+  EXPECT_EQ(frames_from_tables(dir.path(), "v1.0-mini", {"scene-9999", "scene-0103"}, SceneSelection::present_only).size(), 3u);
+  EXPECT_THROW(frames_from_tables(dir.path(), "v1.0-mini", {"scene-9999"}, SceneSelection::present_only), InputError);
   EXPECT_THROW(frames_from_tables(dir.path(), "v1.0-trainval", {"scene-0916"}), InputError);
 }
 

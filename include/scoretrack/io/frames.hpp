@@ -16,10 +16,15 @@ struct Frame {
 // tokens, a first frame at the start, and strictly increasing timestamps inside a scene.
 std::vector<Frame> read_frames_meta(const std::filesystem::path& path);
 
-// Frame order from the nuScenes tables of DATAROOT/VERSION (scene.json, sample.json): for each of the
-// given scenes in the order given, its samples from first_sample_token along `next`.
+// Which scenes of a list must exist in the database: all (an explicit --scenes list), or those present
+// (a split: like the devkit and CenterPoint, a split selects the database's scenes whose names it lists).
+enum class SceneSelection { all_required, present_only };
+
+// Frame order from the nuScenes tables of DATAROOT/VERSION (scene.json, sample.json): for each selected
+// scene (in the order given), its samples from first_sample_token along `next`.
 std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, const std::string& version,
-                                      const std::vector<std::string>& scene_names);
+                                      const std::vector<std::string>& scene_names,
+                                      SceneSelection selection = SceneSelection::all_required);
 
 // The checks read_frames_meta applies, for frame lists from any source; throws InputError naming `source`.
 void validate_frames(const std::vector<Frame>& frames, const std::string& source);
