@@ -4,6 +4,15 @@ namespace scoretrack::io {
 
 JsonWriter& JsonWriter::string(std::string_view s) {
   buf_.push_back('"');
+  // Tokens and names never need escaping: copy them whole.
+  bool plain = true;
+  for (const char ch : s) plain &= ch != '"' && ch != '\\' && static_cast<unsigned char>(ch) >= 0x20;
+  if (plain) {
+    buf_.append(s);
+    buf_.push_back('"');
+    maybe_flush();
+    return *this;
+  }
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {

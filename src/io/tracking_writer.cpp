@@ -11,16 +11,16 @@ void format_box(JsonWriter& json, std::string_view token, const TrackedBox& t) {
   const Box& b = t.box;
   char id[24];
   const auto r = std::to_chars(id, id + sizeof id, t.id);
-  // Field order and separators as CBMOT's json.dump, so files diff cleanly against the reference.
-  json.raw("{\"sample_token\": ").string(token);
-  json.raw(", \"translation\": [").number(b.translation[0]).raw(", ").number(b.translation[1]).raw(", ")
+  // CBMOT's field order; compact separators (a tenth fewer bytes to print and copy than json.dump's).
+  json.raw("{\"sample_token\":").string(token);
+  json.raw(",\"translation\":[").number(b.translation[0]).raw(',').number(b.translation[1]).raw(',')
       .number(b.translation[2]);
-  json.raw("], \"size\": [").number(b.size[0]).raw(", ").number(b.size[1]).raw(", ").number(b.size[2]);
-  json.raw("], \"rotation\": [").number(b.rotation[0]).raw(", ").number(b.rotation[1]).raw(", ")
-      .number(b.rotation[2]).raw(", ").number(b.rotation[3]);
-  json.raw("], \"velocity\": [").number(b.velocity[0]).raw(", ").number(b.velocity[1]);
-  json.raw("], \"tracking_id\": \"").raw(std::string_view(id, static_cast<std::size_t>(r.ptr - id)));
-  json.raw("\", \"tracking_name\": \"").raw(class_name(b.name)).raw("\", \"tracking_score\": ").number(b.score);
+  json.raw("],\"size\":[").number(b.size[0]).raw(',').number(b.size[1]).raw(',').number(b.size[2]);
+  json.raw("],\"rotation\":[").number(b.rotation[0]).raw(',').number(b.rotation[1]).raw(',')
+      .number(b.rotation[2]).raw(',').number(b.rotation[3]);
+  json.raw("],\"velocity\":[").number(b.velocity[0]).raw(',').number(b.velocity[1]);
+  json.raw("],\"tracking_id\":\"").raw(std::string_view(id, static_cast<std::size_t>(r.ptr - id)));
+  json.raw("\",\"tracking_name\":\"").raw(class_name(b.name)).raw("\",\"tracking_score\":").number(b.score);
   json.raw('}');
 }
 
@@ -59,7 +59,7 @@ void TrackingWriter::write_sample(std::string_view token, std::span<const Tracke
 void TrackingWriter::run() {
   try {
     JsonWriter json([this](std::string_view bytes) { file_.write(bytes); });
-    json.raw("{\"results\": {");
+    json.raw("{\"results\":{");
     bool first_sample = true;
     std::unique_lock lock(mutex_);
     for (;;) {
@@ -70,11 +70,11 @@ void TrackingWriter::run() {
       queue_.pop_front();
       lock.unlock();
       changed_.notify_all();
-      if (!first_sample) json.raw(", ");
+      if (!first_sample) json.raw(',');
       first_sample = false;
-      json.string(s.token).raw(": [");
+      json.string(s.token).raw(":[");
       for (std::size_t i = 0; i < s.boxes.size(); ++i) {
-        if (i) json.raw(", ");
+        if (i) json.raw(',');
         format_box(json, s.token, s.boxes[i]);
       }
       json.raw(']');
@@ -82,7 +82,7 @@ void TrackingWriter::run() {
       free_.push_back(std::move(s));
     }
     // "meta" goes last, as CenterPoint writes it: it is only known once the whole input was scanned.
-    json.raw("}, \"meta\": ").raw(meta_).raw("}\n");
+    json.raw("},\"meta\":").raw(meta_).raw("}\n");
     json.flush();
   } catch (...) {
     std::lock_guard lock(mutex_);

@@ -12,8 +12,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult run(const std::string& args) {
-  const std::string cmd = std::string(SCORETRACK_BINARY) + " " + args + " 2>&1";
+// Runs a shell command line.
+inline CommandResult run_shell(const std::string& command_line) {
+  const std::string cmd = command_line + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -21,5 +22,8 @@ inline CommandResult run(const std::string& args) {
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+// Runs scoretrack with the given arguments.
+inline CommandResult run(const std::string& args) { return run_shell(std::string(SCORETRACK_BINARY) + " " + args); }
 
 }  // namespace scoretrack::testing

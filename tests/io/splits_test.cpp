@@ -40,7 +40,8 @@ TEST(Splits, OfficialSceneListsMatchTheDevkitDigests) {
 TEST(Splits, TrainValAndTestCoverOneThousandDistinctScenes) {
   std::set<std::string> all;
   for (const char* s : {"train", "val", "test"}) {
-    for (auto& n : *official_split_scenes(s)) all.insert(n);
+    const auto scenes = official_split_scenes(s);
+    all.insert(scenes->begin(), scenes->end());
   }
   EXPECT_EQ(all.size(), 1000u);
   EXPECT_EQ(official_split_scenes("val")->size(), 150u);
