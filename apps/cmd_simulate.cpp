@@ -1,13 +1,46 @@
-// Placeholder until the simulate subcommand lands; it fails loudly rather than pretending to work.
+// `scoretrack simulate`: synthetic nuScenes tables, CenterPoint-style detections and frames_meta.json.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <memory>
+
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/sim/simulate.hpp"
 
 namespace scoretrack::app {
 
 void add_simulate_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("simulate", "(not yet available)");
-  cmd->allow_extras();
-  cmd->callback([] { throw Error("'simulate' is not implemented yet"); });
+  auto options = std::make_shared<sim::SimulateOptions>();
+  auto difficulty = std::make_shared<std::string>("nuscenes");
+  auto* cmd =
+      app.add_subcommand("simulate", "Write a synthetic nuScenes database, detections and frames_meta.json");
+  cmd->add_option("--out", options->out_dir,
+                  "Output directory (DIR/<version>/*.json, DIR/detections.json, ...)")
+      ->required();
+  cmd->add_option("--scenes", options->scenes, "Number of scenes (named from the split's list, in order)")
+      ->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Random seed; the same seed gives byte-identical files")
+      ->capture_default_str();
+  cmd->add_option("--version", options->version, "Database version directory")->capture_default_str();
+  cmd->add_option("--split", options->split, "Official split whose scene names are used")
+      ->capture_default_str();
+  cmd->add_option("--boxes-per-sample", options->boxes_per_sample, "Maximum detections per sample")
+      ->capture_default_str();
+  cmd->add_option("--difficulty", *difficulty, "Model preset")
+      ->check(CLI::IsMember({"easy", "nuscenes", "hard"}))
+      ->capture_default_str();
+  cmd->add_option("--samples-per-scene", options->samples_per_scene, "Key frames per scene")
+      ->capture_default_str();
+  cmd->callback([options, difficulty] {
+    options->difficulty = *sim::parse_difficulty(*difficulty);
+    const auto start = std::chrono::steady_clock::now();
+    const auto s = sim::simulate(*options);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    spdlog::info(
+        "simulate: {} scenes, {} samples, {} instances, {} annotations, {} detections; {:.1f} MB in {:.2f} s",
+        s.scenes, s.samples, s.instances, s.annotations, s.detections, s.bytes_written / 1e6, seconds);
+  });
 }
 
 }  // namespace scoretrack::app

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "scoretrack/sim/portable_math.hpp"
+
 namespace scoretrack::sim {
 
 constexpr std::uint64_t splitmix64(std::uint64_t& state) {
@@ -39,7 +41,7 @@ class Rng {
   // Uniform integer in [0, n).
   std::uint64_t below(std::uint64_t n) { return n == 0 ? 0 : next_u64() % n; }
   bool bernoulli(double p) { return uniform() < p; }
-  // Standard normal by the Marsaglia polar method (only +, *, log and sqrt).
+  // Standard normal by the Marsaglia polar method (only +, *, log and sqrt; log is the portable one).
   double normal() {
     if (has_spare_) {
       has_spare_ = false;
@@ -51,12 +53,30 @@ class Rng {
       v = 2.0 * uniform() - 1.0;
       s = u * u + v * v;
     } while (s >= 1.0 || s == 0.0);
-    const double f = std::sqrt(-2.0 * std::log(s) / s);
+    const double f = std::sqrt(-2.0 * pmath::log(s) / s);
     spare_ = v * f;
     has_spare_ = true;
     return u * f;
   }
   double normal(double mean, double sigma) { return mean + sigma * normal(); }
+  // Exponential with the given mean (inversion; 1 - u is in (0, 1]).
+  double exponential(double mean) { return -mean * pmath::log(1.0 - uniform()); }
+  // Poisson by Knuth's product method for small means, a rounded normal above 40 (good enough here).
+  std::uint64_t poisson(double mean) {
+    if (!(mean > 0.0)) return 0;
+    if (mean > 40.0) {
+      const double v = std::nearbyint(normal(mean, std::sqrt(mean)));
+      return v < 0.0 ? 0 : static_cast<std::uint64_t>(v);
+    }
+    const double limit = pmath::exp(-mean);
+    std::uint64_t k = 0;
+    double product = uniform();
+    while (product > limit) {
+      ++k;
+      product *= uniform();
+    }
+    return k;
+  }
 
  private:
   static constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

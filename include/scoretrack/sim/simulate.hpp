@@ -1,0 +1,32 @@
+#pragma once
+// `scoretrack simulate`: writes a synthetic nuScenes database (DIR/VERSION/*.json, the 13 tables the
+// devkit loads, plus DIR/maps/*.png), CenterPoint-style detections (DIR/detections.json) and
+// DIR/frames_meta.json, scene by scene so that memory stays bounded at any scale.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "scoretrack/sim/model_params.hpp"
+
+namespace scoretrack::sim {
+
+struct SimulateOptions {
+  std::filesystem::path out_dir;
+  std::size_t scenes = 10;
+  std::uint64_t seed = 0;
+  std::string version = "v1.0-trainval";
+  std::string split = "val";  // an official split: scenes take its names, in list order
+  std::size_t boxes_per_sample = 500;
+  Difficulty difficulty = Difficulty::nuscenes;
+  std::size_t samples_per_scene = 40;
+};
+
+struct SimulateSummary {
+  std::size_t scenes = 0, samples = 0, instances = 0, annotations = 0, detections = 0;
+  std::uint64_t bytes_written = 0;
+};
+
+// Throws ConfigError for invalid options (unknown split, version not matching the split, too many scenes).
+SimulateSummary simulate(const SimulateOptions& options);
+
+}  // namespace scoretrack::sim

@@ -1,0 +1,48 @@
+// The CLI: flags reach the library and invalid ones fail with a non-zero exit status.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "sim_test_support.hpp"
+
+namespace scoretrack::sim {
+namespace {
+
+int run(const std::string& args) {
+  return std::system((std::string(SCORETRACK_BINARY) + " -q simulate " + args + " 2>/dev/null").c_str());
+}
+
+TEST(SimulateCommand, WritesTablesDetectionsAndFramesMeta) {
+  const auto dir = testing::fresh_dir("cli");
+  ASSERT_EQ(run("--out " + dir.string() +
+                " --scenes 2 --seed 4 --samples-per-scene 5 --boxes-per-sample 30 --difficulty hard"),
+            0);
+  const auto dets = testing::read_json(dir / "detections.json");
+  EXPECT_EQ(dets["results"].size(), 10u);
+  for (const auto& [token, boxes] : dets["results"].items()) EXPECT_LE(boxes.size(), 30u);
+  EXPECT_EQ(testing::read_json(dir / "frames_meta.json")["frames"].size(), 10u);
+  EXPECT_EQ(testing::read_json(dir / "v1.0-trainval" / "scene.json").size(), 2u);
+}
+
+TEST(SimulateCommand, RejectsASplitOfAnotherVersionAndTooManyScenes) {
+  const auto dir = testing::fresh_dir("cli_bad");
+  EXPECT_NE(run("--out " + dir.string() + " --scenes 2 --split test"), 0);
+  EXPECT_NE(run("--out " + dir.string() + " --scenes 151 --split val"), 0);
+  EXPECT_NE(run("--out " + dir.string() + " --scenes 2 --difficulty medium"), 0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "detections.json"));
+}
+
+TEST(SimulateCommand, MiniSplitWorksWithTheMiniVersion) {
+  const auto dir = testing::fresh_dir("cli_mini");
+  ASSERT_EQ(
+      run("--out " + dir.string() + " --scenes 2 --split mini_val --version v1.0-mini --samples-per-scene 3"),
+      0);
+  const auto scenes = testing::read_json(dir / "v1.0-mini" / "scene.json");
+  ASSERT_EQ(scenes.size(), 2u);
+  EXPECT_EQ(scenes[0]["name"], "scene-0103");
+  EXPECT_EQ(scenes[1]["name"], "scene-0916");
+}
+
+}  // namespace
+}  // namespace scoretrack::sim
