@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <memory>
 
@@ -52,17 +53,24 @@ void run_eval(const EvalArgs& a) {
 
   eval::GtLoadRequest req{a.dataroot, a.version, a.split, comma_list(a.scenes)};
   if (!a.scenes.empty() && req.scenes.empty()) throw ConfigError("--scenes: no scene names given");
-  const eval::GroundTruth gt = eval::load_ground_truth(req);
-  const auto gt_loaded = clock::now();
+  // The tables and the submission are independent reads: load them side by side.
+  auto results_future = std::async(std::launch::async, [&] { return eval::read_tracking_submission(a.results); });
+  eval::GroundTruth gt;
+  try {
+    gt = eval::load_ground_truth(req);
+  } catch (...) {
+    if (results_future.valid()) results_future.wait();
+    throw;
+  }
   spdlog::info("ground truth: {} scenes, {} samples ({:.2f} s)", gt.scenes.size(), gt.num_samples(),
-               std::chrono::duration<double>(gt_loaded - start).count());
-  const eval::TrackingResults results = eval::load_tracking_results(a.results, gt, cfg);
-  const auto results_loaded = clock::now();
+               std::chrono::duration<double>(clock::now() - start).count());
+  eval::TrackingResults results = results_future.get();
+  eval::validate_tracking_results(results, gt, cfg, a.results);
   spdlog::info("results: {} samples ({:.2f} s)", results.samples.size(),
-               std::chrono::duration<double>(results_loaded - gt_loaded).count());
+               std::chrono::duration<double>(clock::now() - start).count());
 
   eval::FilterCounts gc, pc;
-  const auto scenes = eval::build_scene_tracks(gt, results, cfg, &gc, &pc);
+  const auto scenes = eval::build_scene_tracks(gt, results, cfg, &gc, &pc, options.threads);
   spdlog::info("GT boxes: {} -> range {} -> points {} -> racks {} -> interpolated {}", gc.total, gc.after_range,
                gc.after_points, gc.after_racks, gc.after_interpolation);
   spdlog::info("predicted boxes: {} -> range {} -> racks {} -> interpolated {}", pc.total, pc.after_range,

@@ -10,41 +10,13 @@
 #include <mutex>
 #include <thread>
 
+#include "parallel_for.hpp"
 #include "scoretrack/eval/numpy_compat.hpp"
 
 namespace scoretrack::eval {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// Runs tasks 0..count-1 on up to `threads` threads; rethrows the first exception.
-void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& task) {
-  if (count == 0) return;
-  const unsigned n = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(count)));
-  if (n == 1) {
-    for (std::size_t i = 0; i < count; ++i) task(i);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < count;) {
-      try {
-        task(i);
-      } catch (...) {
-        const std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(n - 1);
-  for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
 
 // MOT_METRIC_MAP order of the label metrics taken at the best threshold.
 constexpr std::array<Metric, 15> kLabelMetrics = {Metric::gt,  Metric::tp, Metric::motar, Metric::mota,
@@ -57,7 +29,7 @@ constexpr std::array<Metric, 15> kLabelMetrics = {Metric::gt,  Metric::tp, Metri
 EvalResult evaluate_tracks(const std::vector<SceneTracks>& scenes, const EvalConfig& cfg,
                            const EvalOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = resolve_threads(options.threads);
 
   std::vector<std::unique_ptr<ClassEvaluation>> classes(kNumTrackingClasses);
   // Stage 1 per class: track structures and the unthresholded run that fixes the thresholds.
@@ -125,7 +97,7 @@ EvalResult evaluate_tracks(const std::vector<SceneTracks>& scenes, const EvalCon
 EvalResult evaluate(const GroundTruth& gt, const TrackingResults& results, const EvalConfig& cfg,
                     const EvalOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const auto scenes = build_scene_tracks(gt, results, cfg);
+  const auto scenes = build_scene_tracks(gt, results, cfg, nullptr, nullptr, options.threads);
   EvalResult res = evaluate_tracks(scenes, cfg, options);
   res.meta_json = results.meta_json;
   res.eval_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "scoretrack/core/error.hpp"
+#include "parallel_for.hpp"
 #include "scoretrack/eval/numpy_compat.hpp"
 
 namespace scoretrack::eval {
@@ -143,69 +144,90 @@ bool point_in_box(const Vec3& point, const Vec3& center, const Vec3& size_wlh, c
   return 0 <= iv && iv <= dot(i, i) && 0 <= jv && jv <= dot(j, j) && 0 <= kv && kv <= dot(k, k);
 }
 
+namespace {
+
+void add_counts(FilterCounts& into, const FilterCounts& c) {
+  into.total += c.total;
+  into.after_range += c.after_range;
+  into.after_points += c.after_points;
+  into.after_racks += c.after_racks;
+  into.after_interpolation += c.after_interpolation;
+}
+
+SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results, const EvalConfig& cfg,
+                            FilterCounts& gc, FilterCounts& pc) {
+  static const std::vector<TrackBox> kNoBoxes;
+  SceneTracks st;
+  st.token = scene.token;
+  st.name = scene.name;
+  const std::size_t nf = scene.samples.size();
+  st.timestamps.resize(nf);
+  std::vector<std::vector<WorkBox>> gframes(nf), pframes(nf);
+  Interner gt_ids, pred_ids;
+  for (std::size_t f = 0; f < nf; ++f) {
+    const GtSample& s = scene.samples[f];
+    st.timestamps[f] = s.timestamp;
+    if (f > 0 && !(s.timestamp > st.timestamps[f - 1])) {
+      throw InputError("sample.json", "sample " + s.token, "timestamps do not increase along the scene's chain");
+    }
+    for (const GtBox& b : s.boxes) {
+      ++gc.total;
+      if (!in_range(b.translation, s.ego_translation, b.name, cfg)) continue;
+      ++gc.after_range;
+      if (b.num_pts == 0) continue;
+      ++gc.after_points;
+      if (in_any_rack(b.translation, b.name, s.racks)) continue;
+      ++gc.after_racks;
+      gframes[f].push_back({b.translation[0], b.translation[1], -1.0, gt_ids.id(b.instance_token), b.name});
+    }
+    const auto it = results.samples.find(s.token);
+    const auto& preds = it == results.samples.end() ? kNoBoxes : it->second;
+    pframes[f].reserve(preds.size());
+    for (const TrackBox& b : preds) {
+      ++pc.total;
+      if (!in_range(b.translation, s.ego_translation, b.name, cfg)) continue;
+      ++pc.after_range;
+      if (b.num_pts == 0) continue;
+      ++pc.after_points;
+      if (in_any_rack(b.translation, b.name, s.racks)) continue;
+      ++pc.after_racks;
+      pframes[f].push_back({b.translation[0], b.translation[1], b.score, pred_ids.id(b.tracking_id), b.name});
+    }
+  }
+  // Track scores: numpy mean of each id's surviving boxes in the scene (regardless of class).
+  {
+    std::vector<std::vector<double>> per_id(pred_ids.size());
+    for (const auto& fr : pframes)
+      for (const auto& b : fr) per_id[b.id].push_back(b.score);
+    std::vector<double> mean(per_id.size());
+    for (std::size_t k = 0; k < per_id.size(); ++k) mean[k] = numpy::mean(per_id[k]);
+    for (auto& fr : pframes)
+      for (auto& b : fr) b.score = mean[b.id];
+  }
+  interpolate(gframes, st.timestamps);
+  interpolate(pframes, st.timestamps);
+  for (const auto& fr : gframes) gc.after_interpolation += fr.size();
+  for (const auto& fr : pframes) pc.after_interpolation += fr.size();
+  st.gt = to_points(gframes);
+  st.pred = to_points(pframes);
+  st.num_gt_ids = gt_ids.size();
+  st.num_pred_ids = pred_ids.size();
+  return st;
+}
+
+}  // namespace
+
 std::vector<SceneTracks> build_scene_tracks(const GroundTruth& gt, const TrackingResults& results,
                                             const EvalConfig& cfg, FilterCounts* gt_counts,
-                                            FilterCounts* pred_counts) {
-  std::vector<SceneTracks> out;
-  out.reserve(gt.scenes.size());
+                                            FilterCounts* pred_counts, unsigned threads) {
+  const std::size_t n = gt.scenes.size();
+  std::vector<SceneTracks> out(n);
+  std::vector<FilterCounts> gcs(n), pcs(n);
+  parallel_for(n, threads, [&](std::size_t i) { out[i] = build_one_scene(gt.scenes[i], results, cfg, gcs[i], pcs[i]); });
   FilterCounts gc, pc;
-  static const std::vector<TrackBox> kNoBoxes;
-  for (const GtScene& scene : gt.scenes) {
-    SceneTracks st;
-    st.token = scene.token;
-    st.name = scene.name;
-    const std::size_t nf = scene.samples.size();
-    st.timestamps.resize(nf);
-    std::vector<std::vector<WorkBox>> gframes(nf), pframes(nf);
-    Interner gt_ids, pred_ids;
-    for (std::size_t f = 0; f < nf; ++f) {
-      const GtSample& s = scene.samples[f];
-      st.timestamps[f] = s.timestamp;
-      if (f > 0 && !(s.timestamp > st.timestamps[f - 1])) {
-        throw InputError("sample.json", "sample " + s.token, "timestamps do not increase along the scene's chain");
-      }
-      for (const GtBox& b : s.boxes) {
-        ++gc.total;
-        if (!in_range(b.translation, s.ego_translation, b.name, cfg)) continue;
-        ++gc.after_range;
-        if (b.num_pts == 0) continue;
-        ++gc.after_points;
-        if (in_any_rack(b.translation, b.name, s.racks)) continue;
-        ++gc.after_racks;
-        gframes[f].push_back({b.translation[0], b.translation[1], -1.0, gt_ids.id(b.instance_token), b.name});
-      }
-      const auto it = results.samples.find(s.token);
-      const auto& preds = it == results.samples.end() ? kNoBoxes : it->second;
-      for (const TrackBox& b : preds) {
-        ++pc.total;
-        if (!in_range(b.translation, s.ego_translation, b.name, cfg)) continue;
-        ++pc.after_range;
-        if (b.num_pts == 0) continue;
-        ++pc.after_points;
-        if (in_any_rack(b.translation, b.name, s.racks)) continue;
-        ++pc.after_racks;
-        pframes[f].push_back({b.translation[0], b.translation[1], b.score, pred_ids.id(b.tracking_id), b.name});
-      }
-    }
-    // Track scores: numpy mean of each id's surviving boxes in the scene (regardless of class).
-    {
-      std::vector<std::vector<double>> per_id(pred_ids.size());
-      for (const auto& fr : pframes)
-        for (const auto& b : fr) per_id[b.id].push_back(b.score);
-      std::vector<double> mean(per_id.size());
-      for (std::size_t k = 0; k < per_id.size(); ++k) mean[k] = numpy::mean(per_id[k]);
-      for (auto& fr : pframes)
-        for (auto& b : fr) b.score = mean[b.id];
-    }
-    interpolate(gframes, st.timestamps);
-    interpolate(pframes, st.timestamps);
-    for (const auto& fr : gframes) gc.after_interpolation += fr.size();
-    for (const auto& fr : pframes) pc.after_interpolation += fr.size();
-    st.gt = to_points(gframes);
-    st.pred = to_points(pframes);
-    st.num_gt_ids = gt_ids.size();
-    st.num_pred_ids = pred_ids.size();
-    out.push_back(std::move(st));
+  for (std::size_t i = 0; i < n; ++i) {
+    add_counts(gc, gcs[i]);
+    add_counts(pc, pcs[i]);
   }
   if (gt_counts) *gt_counts = gc;
   if (pred_counts) *pred_counts = pc;

@@ -56,8 +56,7 @@ void validate_tracking_results(const TrackingResults& results, const GroundTruth
   if (total == 0) throw InputError(source, "results", "the results contain no box at all");
 }
 
-TrackingResults load_tracking_results(const std::filesystem::path& path, const GroundTruth& gt,
-                                      const EvalConfig& cfg) {
+TrackingResults read_tracking_submission(const std::filesystem::path& path) {
   io::SubmissionReaderOptions opts;
   opts.kind = io::SubmissionKind::tracking;
   io::SubmissionReader reader(path, opts);
@@ -67,31 +66,28 @@ TrackingResults load_tracking_results(const std::filesystem::path& path, const G
   results.meta_json = *reader.meta_json();
   results.samples.reserve(reader.samples().size());
   for (const auto& slice : reader.samples()) {
-    if (!gt.find(slice.token)) {
-      if (gt.custom_split) continue;
-      throw InputError(source, "sample " + slice.token, "sample token is not in split '" + gt.split + "'");
-    }
     const auto boxes = reader.read(slice);
-    if (boxes.size() > cfg.max_boxes_per_sample) {
-      throw InputError(source, "sample " + slice.token,
-                       std::to_string(boxes.size()) + " boxes; at most " + std::to_string(cfg.max_boxes_per_sample) +
-                           " per sample are allowed");
-    }
     auto& out = results.samples[slice.token];
-    out.reserve(boxes.size());
-    for (const auto& b : boxes) {
-      TrackBox t;
+    out.resize(boxes.size());
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const auto& b = boxes[i];
+      TrackBox& t = out[i];
       t.translation = b.translation;
       t.size = b.size;
       t.rotation = b.rotation;
       t.velocity = b.velocity;
-      t.tracking_id = std::string(b.tracking_id);
+      t.tracking_id.assign(b.tracking_id);
       t.name = b.name;
       t.score = b.score;
-      out.push_back(std::move(t));
     }
   }
-  validate_tracking_results(results, gt, cfg, source);
+  return results;
+}
+
+TrackingResults load_tracking_results(const std::filesystem::path& path, const GroundTruth& gt,
+                                      const EvalConfig& cfg) {
+  TrackingResults results = read_tracking_submission(path);
+  validate_tracking_results(results, gt, cfg, path.string());
   return results;
 }
 

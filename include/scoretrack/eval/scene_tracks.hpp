@@ -37,10 +37,11 @@ struct FilterCounts {
 
 // Filters (class range, zero points, bicycle racks), averages prediction scores per track and
 // interpolates GT and predicted tracks over missing frames, exactly as the devkit's create_tracks.
-// `results` must have passed validate_tracking_results for `gt`.
+// `results` must have passed validate_tracking_results for `gt`. Scenes are built in parallel on
+// `threads` threads (0 = all cores); the result does not depend on it.
 std::vector<SceneTracks> build_scene_tracks(const GroundTruth& gt, const TrackingResults& results,
                                             const EvalConfig& cfg, FilterCounts* gt_counts = nullptr,
-                                            FilterCounts* pred_counts = nullptr);
+                                            FilterCounts* pred_counts = nullptr, unsigned threads = 1);
 
 // The 3-D oriented containment test of the devkit's points_in_box (faces inclusive).
 bool point_in_box(const Vec3& point, const Vec3& center, const Vec3& size_wlh, const Quat& rotation);

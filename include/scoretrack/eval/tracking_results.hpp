@@ -39,4 +39,8 @@ void validate_tracking_results(const TrackingResults& results, const GroundTruth
 TrackingResults load_tracking_results(const std::filesystem::path& path, const GroundTruth& gt,
                                       const EvalConfig& cfg);
 
+// Reads every sample of a submission without the split checks (so that it can run while the ground
+// truth loads); validate_tracking_results must follow. Checks the per-box fields and "meta".
+TrackingResults read_tracking_submission(const std::filesystem::path& path);
+
 }  // namespace scoretrack::eval
