@@ -216,6 +216,35 @@ std::string format_consistency_table(const ConsistencyReport& report) {
     row(range, report.bins[b]);
   }
   row("all", report.all);
+  // Per sequence: OIS / baseline share per bin, so the set-ups (e.g. approach headings) can be told apart.
+  if (report.sequences.size() > 1) {
+    out += "\nper sequence, OIS / baseline (%) per distance bin:\n";
+    std::snprintf(line, sizeof line, "%-20s", "sequence");
+    out += line;
+    for (std::size_t b = 0; b < report.bins.size(); ++b) {
+      char range[40];
+      std::snprintf(range, sizeof range, "%.2f-%.2f", report.bin_edges[b], report.bin_edges[b + 1]);
+      std::snprintf(line, sizeof line, " %11s", range);
+      out += line;
+    }
+    std::snprintf(line, sizeof line, " %11s\n", "all");
+    out += line;
+    const auto cell = [&](const ConsistencyCounts& c) {
+      if (c.frames == 0) {
+        std::snprintf(line, sizeof line, " %11s", "-");
+      } else {
+        std::snprintf(line, sizeof line, " %5.0f/%-5.0f", 100.0 * c.ois_share(), 100.0 * c.baseline_share());
+      }
+      out += line;
+    };
+    for (const auto& seq : report.sequences) {
+      std::snprintf(line, sizeof line, "%-20.20s", seq.name.c_str());
+      out += line;
+      for (const auto& c : seq.bins) cell(c);
+      cell(seq.all);
+      out += '\n';
+    }
+  }
   return out;
 }
 
