@@ -1,13 +1,241 @@
-// Placeholder until the sweep subcommand lands; it fails loudly rather than pretending to work.
+// `scoretrack sweep`: many tracker configurations over detections and ground truth loaded once, and
+// `scoretrack sweep merge` for the shards of a cluster run.
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
+#include "progress.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/eval/eval_config.hpp"
+#include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/sweep/per_class_selection.hpp"
+#include "scoretrack/sweep/results_files.hpp"
+#include "scoretrack/sweep/sweep_inputs.hpp"
+#include "scoretrack/sweep/sweep_runner.hpp"
 
 namespace scoretrack::app {
+namespace {
+
+struct SweepArgs {
+  std::string detections, dataroot, version = "v1.0-trainval", split = "val", config, grid_file,
+                                    metric = "amota", shard = "0/1", out, eval_config;
+  std::vector<std::string> grids;
+  unsigned jobs = 0;
+  std::uint64_t max_configs = 10000;
+  bool per_class = false;
+};
+
+struct MergeArgs {
+  std::vector<std::string> dirs;
+  std::string out, metric = "amota";
+};
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+eval::Metric metric_or_throw(const std::string& name) {
+  const auto m = sweep::parse_metric(name);
+  if (!m) throw ConfigError("--metric: unknown metric '" + name + "' (amota, amotp, mota, recall, ids, ...)");
+  return *m;
+}
+
+void write_best(const std::filesystem::path& dir, const tracking::TrackerConfig& config) {
+  io::write_file_atomically(dir / sweep::kBestConfig, tracking::to_json(config).dump(2) + "\n");
+}
+
+// The ranked table on stdout and best.json from the best row.
+std::size_t report_best(const std::vector<sweep::SweepRow>& rows, eval::Metric metric,
+                        const std::filesystem::path& out, const tracking::TrackerConfig& base) {
+  const auto order = sweep::rank_rows(rows, metric);
+  std::cout << sweep::ranked_table(rows, metric, 10) << std::flush;
+  write_best(out, sweep::row_config(rows[order.front()], base));
+  return order.front();
+}
+
+void run_sweep(const SweepArgs& a) {
+  // Everything that can be wrong with the request is checked before data is loaded.
+  const auto metric = metric_or_throw(a.metric);
+  if (a.per_class) sweep::check_per_class_metric(metric);
+  if (a.out.empty()) throw ConfigError("sweep needs --out DIR");
+  tracking::TrackerConfig base;
+  if (!a.config.empty()) {
+    if (auto p = tracking::preset(a.config))
+      base = *p;
+    else
+      base = tracking::load_config_file(a.config);
+  }
+  std::vector<sweep::GridAxis> axes;
+  if (!a.grid_file.empty()) axes = sweep::load_grid_file(a.grid_file);
+  for (const auto& g : a.grids) axes.push_back(sweep::parse_axis(g));
+  const auto grid = sweep::make_grid(base, std::move(axes), a.max_configs);
+  const auto shard = sweep::parse_shard(a.shard);
+  if (a.per_class && shard.count > 1) {
+    throw ConfigError("--per-class needs the whole grid; run the shards without it");
+  }
+  if (a.detections.empty() || a.dataroot.empty())
+    throw ConfigError("sweep needs --detections and --dataroot");
+  const std::filesystem::path out = a.out;
+  auto plan = sweep::plan_sweep(grid, shard, sweep::read_results(out));
+  const std::size_t shard_size = plan.todo.size() + plan.done.size();
+  spdlog::info("sweep: {} configurations in the grid, {} in shard {}/{}, {} already done, {} to run",
+               grid.size(), shard_size, shard.index, shard.count, plan.done.size(), plan.todo.size());
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto inputs = sweep::load_sweep_inputs({.detections = a.detections,
+                                                .dataroot = a.dataroot,
+                                                .version = a.version,
+                                                .split = a.split,
+                                                .eval_config = a.eval_config});
+  const auto data = inputs.data();
+  const auto& gt = inputs.gt;
+  const auto& detections = inputs.detections;
+  spdlog::info(
+      "sweep: ground truth of {} scenes ({} samples) and {} detections loaded in {:.1f} s ({:.0f} MB of "
+      "boxes)",
+      gt.scenes.size(), gt.num_samples(), detections.stats().boxes, since(t0),
+      detections.memory_bytes() / 1e6);
+  const auto& ds = detections.stats();
+  if (ds.frames_without_detections) {
+    spdlog::warn("{} of {} frames have no detections in {}; tracked as empty frames",
+                 ds.frames_without_detections, detections.size(), a.detections);
+  }
+  if (ds.extra_samples)
+    spdlog::warn("{} samples of {} are not in split {}; skipped", ds.extra_samples, a.detections, a.split);
+
+  auto all_rows = [&](const std::vector<sweep::SweepRow>& finished) {
+    std::vector<sweep::SweepRow> rows = plan.done;
+    rows.insert(rows.end(), finished.begin(), finished.end());
+    return rows;
+  };
+  auto with_foreign = [&](std::vector<sweep::SweepRow> rows) {
+    rows.insert(rows.end(), plan.foreign.begin(), plan.foreign.end());
+    return sweep::merge_rows(std::move(rows));
+  };
+
+  Progress bar("sweep");
+  const bool terminal = ::isatty(STDERR_FILENO);
+  const auto run_start = std::chrono::steady_clock::now();
+  auto last_log = run_start;
+  sweep::SweepRunOptions options;
+  options.jobs = a.jobs;
+  options.progress = [&](std::size_t done, std::size_t total) {
+    if (terminal) return bar.update(done, total);
+    const auto now = std::chrono::steady_clock::now();
+    if (done != total && std::chrono::duration<double>(now - last_log).count() < 5.0) return;
+    last_log = now;
+    const double elapsed = since(run_start);
+    const double eta = done ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
+    spdlog::info("sweep: {}/{} configurations, {:.1f} s, ETA {:.1f} s", done, total, elapsed, eta);
+  };
+  options.checkpoint = [&](const std::vector<sweep::SweepRow>& finished) {
+    sweep::write_results(out, with_foreign(all_rows(finished)));
+  };
+  const auto run = sweep::run_configurations(data, grid, plan.todo, options);
+  const auto rows = sweep::merge_rows(all_rows(run.rows));
+  sweep::write_results(out, with_foreign(rows));
+  if (!run.rows.empty()) {
+    const double n = static_cast<double>(run.rows.size());
+    spdlog::info(
+        "sweep: {} configurations in {:.1f} s wall, {:.2f} s per configuration; per configuration (one job): "
+        "tracking {:.2f} s, evaluation {:.2f} s",
+        run.rows.size(), run.wall_seconds, run.wall_seconds / n, run.track_seconds / n, run.eval_seconds / n);
+  }
+  if (rows.empty()) return;
+  // Best and table over this grid's rows (rows of other grids stay in the files only).
+  const std::size_t best = report_best(rows, metric, out, base);
+  spdlog::info("sweep: best by {} is configuration {} ({}); wrote {}/{{{}, {}, {}}}", a.metric,
+               rows[best].index, sweep::format_number(rows[best].metric(metric)), a.out, sweep::kResultsCsv,
+               sweep::kResultsJsonl, sweep::kBestConfig);
+  if (a.per_class) {
+    const auto t2 = std::chrono::steady_clock::now();
+    const auto outcome = sweep::evaluate_per_class(data, rows, best, metric, base, 0);
+    const auto report = sweep::per_class_report(rows, best, metric, outcome);
+    io::write_file_atomically(out / "best_per_class.json", report.dump(2) + "\n");
+    write_best(out, outcome.single_config);
+    std::cout << "\nper-class selection by " << a.metric << ":\n";
+    for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+      const auto& r = rows[outcome.class_rows[c]];
+      std::string params;
+      for (const auto& [n, v] : r.params) params += " " + n + "=" + v;
+      std::cout << "  " << kClassNames[c] << ": configuration " << r.index << " "
+                << sweep::format_number(sweep::class_metric(r, metric, static_cast<ObjectClass>(c))) << " |"
+                << params << "\n";
+    }
+    std::cout << "  best single row:                      " << a.metric << " "
+              << sweep::format_number(rows[best].metric(metric)) << "\n"
+              << "  per-class tracking (evaluated):       " << a.metric << " "
+              << sweep::format_number(outcome.per_class_tracking.overall(metric)) << "\n"
+              << "  single config, per-class max_distance (evaluated, best.json): " << a.metric << " "
+              << sweep::format_number(outcome.single_config_result.overall(metric)) << "\n"
+              << std::flush;
+    spdlog::info("sweep: per-class combinations evaluated in {:.1f} s; wrote {}/best_per_class.json",
+                 since(t2), a.out);
+  }
+}
+
+void run_merge(const MergeArgs& a) {
+  const auto metric = metric_or_throw(a.metric);
+  if (a.dirs.empty()) throw ConfigError("sweep merge needs at least one DIR");
+  if (a.out.empty()) throw ConfigError("sweep merge needs --out DIR");
+  std::vector<sweep::SweepRow> rows;
+  for (const auto& d : a.dirs) {
+    if (!std::filesystem::exists(std::filesystem::path(d) / sweep::kResultsJsonl)) {
+      throw ConfigError(d + ": no " + sweep::kResultsJsonl + " (not a sweep directory)");
+    }
+    auto part = sweep::read_results(d);
+    spdlog::info("sweep merge: {} rows from {}", part.size(), d);
+    rows.insert(rows.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
+  }
+  const std::size_t read = rows.size();
+  rows = sweep::merge_rows(std::move(rows));
+  sweep::write_results(a.out, rows);
+  spdlog::info("sweep merge: {} rows ({} duplicates dropped) -> {}", rows.size(), read - rows.size(), a.out);
+  if (!rows.empty()) report_best(rows, metric, a.out, tracking::TrackerConfig{});
+}
+
+}  // namespace
 
 void add_sweep_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("sweep", "(not yet available)");
-  cmd->allow_extras();
-  cmd->callback([] { throw Error("'sweep' is not implemented yet"); });
+  auto args = std::make_shared<SweepArgs>();
+  auto merge = std::make_shared<MergeArgs>();
+  auto* cmd =
+      app.add_subcommand("sweep", "Track and evaluate a grid of tracker configurations in one process");
+  cmd->add_option("--detections", args->detections, "Detection submission JSON (loaded once)");
+  cmd->add_option("--dataroot", args->dataroot, "nuScenes root with the tables of the ground truth");
+  cmd->add_option("--version", args->version, "Database version folder")->capture_default_str();
+  cmd->add_option("--split", args->split, "Evaluation split (official or splits.json)")
+      ->capture_default_str();
+  cmd->add_option("--config", args->config, "Base tracker config JSON or preset name");
+  cmd->add_option(
+      "--grid", args->grids,
+      "NAME=START:STOP:STEP (inclusive) or NAME=A,B,C (repeatable; activation, deletion and detection "
+      "stand for the *_threshold parameters)");
+  cmd->add_option("--grid-file", args->grid_file,
+                  "Grid JSON {name: \"a:b:s\" | [values]} (before --grid axes)");
+  cmd->add_option("--jobs", args->jobs, "Configurations evaluated in parallel (0 = hardware threads)");
+  cmd->add_option("--metric", args->metric, "Ranking metric")->capture_default_str();
+  cmd->add_flag("--per-class", args->per_class, "Choose parameters per class and evaluate their combination");
+  cmd->add_option("--shard", args->shard, "I/N: run configurations I, I+N, I+2N, ...")->capture_default_str();
+  cmd->add_option("--max-configs", args->max_configs, "Refuse larger grids")->capture_default_str();
+  cmd->add_option("--eval-config", args->eval_config, "Evaluation config JSON (default tracking_nips_2019)");
+  cmd->add_option("--out", args->out,
+                  "Sweep directory (results.csv, results.jsonl, best.json; resumed if present)");
+
+  auto* merge_cmd = cmd->add_subcommand("merge", "Merge sweep directories (e.g. shards) into one");
+  merge_cmd->add_option("dirs", merge->dirs, "Sweep directories")->required();
+  merge_cmd->add_option("--out", merge->out, "Merged sweep directory")->required();
+  merge_cmd->add_option("--metric", merge->metric, "Ranking metric")->capture_default_str();
+  merge_cmd->callback([merge] { run_merge(*merge); });
+  cmd->callback([args, merge_cmd] {
+    if (merge_cmd->parsed()) return;
+    run_sweep(*args);
+  });
 }
 
 }  // namespace scoretrack::app

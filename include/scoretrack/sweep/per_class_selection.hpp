@@ -1,0 +1,53 @@
+#pragma once
+// --per-class: with class gating every class is tracked independently and AMOTA is the mean of the
+// per-class AMOTAs, so each class can take the parameters that are best for it. A TrackerConfig can
+// only vary max_distance per class; every other parameter (decay, score_update, thresholds, ...) is
+// shared. Two combinations are therefore built, and both are evaluated, never assumed:
+//  - per-class tracking: each class tracked with its own best row's config, outputs merged;
+//  - a single config: the overall best row, with each class's max_distance.<class> taken from the row
+//    that is best for that class among the rows agreeing with it on every other parameter.
+#include <array>
+#include <map>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "scoretrack/sweep/config_evaluation.hpp"
+#include "scoretrack/sweep/sweep_row.hpp"
+
+namespace scoretrack::sweep {
+
+// The per-class value the selection ranks by: amota or mota (the per-class metrics rows keep).
+double class_metric(const SweepRow& row, eval::Metric metric, ObjectClass cls);
+// Throws ConfigError for metrics other than amota and mota.
+void check_per_class_metric(eval::Metric metric);
+
+// Position in `rows` (ordered by grid index) of the best row per tracking class (NaN last, ties to the
+// lower index).
+std::array<std::size_t, kNumTrackingClasses> best_rows_per_class(const std::vector<SweepRow>& rows,
+                                                                 eval::Metric metric);
+
+// The single-config combination around rows[best] (see above); `base` is the config the row configs
+// are overlaid on (the sweep's base config).
+tracking::TrackerConfig combine_max_distance(const std::vector<SweepRow>& rows, std::size_t best,
+                                             eval::Metric metric, const tracking::TrackerConfig& base);
+
+// The tracker config of a row (its stored effective config over `base`).
+tracking::TrackerConfig row_config(const SweepRow& row, const tracking::TrackerConfig& base);
+
+struct PerClassOutcome {
+  std::array<std::size_t, kNumTrackingClasses> class_rows{};  // positions in rows
+  eval::EvalResult per_class_tracking;                        // each class with its own config, evaluated
+  tracking::TrackerConfig single_config;
+  eval::EvalResult single_config_result;  // evaluated
+};
+
+PerClassOutcome evaluate_per_class(const SweepData& data, const std::vector<SweepRow>& rows, std::size_t best,
+                                   eval::Metric metric, const tracking::TrackerConfig& base,
+                                   unsigned eval_threads);
+
+// best_per_class.json: the classes' chosen rows and configs and both combinations' evaluated metrics.
+nlohmann::ordered_json per_class_report(const std::vector<SweepRow>& rows, std::size_t best,
+                                        eval::Metric metric, const PerClassOutcome& outcome);
+
+}  // namespace scoretrack::sweep

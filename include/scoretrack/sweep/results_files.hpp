@@ -1,0 +1,34 @@
+#pragma once
+// The files of a sweep directory: results.jsonl (the record, read back for resume and merge),
+// results.csv (the same rows for spreadsheets and plots), best.json and the ranked table.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scoretrack/sweep/sweep_row.hpp"
+
+namespace scoretrack::sweep {
+
+inline constexpr const char* kResultsJsonl = "results.jsonl";
+inline constexpr const char* kResultsCsv = "results.csv";
+inline constexpr const char* kBestConfig = "best.json";
+
+// Rows of DIR/results.jsonl; none if the file does not exist. Throws InputError (file, line) otherwise.
+std::vector<SweepRow> read_results(const std::filesystem::path& dir);
+
+// Rows by grid index; rows with the same config (config_key) are kept once, the first seen.
+std::vector<SweepRow> merge_rows(std::vector<SweepRow> rows);
+
+// Writes DIR/results.jsonl and DIR/results.csv atomically, rows ordered by grid index.
+void write_results(const std::filesystem::path& dir, const std::vector<SweepRow>& rows);
+
+// Row positions best first by `metric` (NaN last, ties by grid index).
+std::vector<std::size_t> rank_rows(const std::vector<SweepRow>& rows, eval::Metric metric);
+
+// The top `count` rows as an aligned text table: rank, index, parameters, amota, amotp, mota, recall, ids.
+std::string ranked_table(const std::vector<SweepRow>& rows, eval::Metric metric, std::size_t count = 10);
+
+// Parameter names over all rows in first-seen order (the CSV columns).
+std::vector<std::string> parameter_names(const std::vector<SweepRow>& rows);
+
+}  // namespace scoretrack::sweep

@@ -1,0 +1,38 @@
+#pragma once
+// What a sweep loads once: the split's ground truth, the detections of its frames and the evaluation
+// config. The frame order is the ground truth's (scenes in split order, samples along `next`), so the
+// tracker output always covers exactly the samples the evaluation expects.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scoretrack/eval/eval_config.hpp"
+#include "scoretrack/eval/ground_truth.hpp"
+#include "scoretrack/sweep/config_evaluation.hpp"
+#include "scoretrack/sweep/detection_store.hpp"
+
+namespace scoretrack::sweep {
+
+struct SweepInputRequest {
+  std::filesystem::path detections;
+  std::filesystem::path dataroot;
+  std::string version = "v1.0-trainval";
+  std::string split = "val";
+  std::filesystem::path eval_config;  // empty = tracking_nips_2019
+};
+
+struct SweepInputs {
+  eval::GroundTruth gt;
+  DetectionStore detections;
+  eval::EvalConfig eval_config = eval::default_eval_config();
+
+  // Non-owning view for evaluate_config; the inputs must outlive it.
+  SweepData data() const;
+};
+
+// Frames of the ground truth's samples: timestamp = microseconds x 1e-6, as io::frames_from_tables.
+std::vector<io::Frame> frames_of(const eval::GroundTruth& gt);
+
+SweepInputs load_sweep_inputs(const SweepInputRequest& request);
+
+}  // namespace scoretrack::sweep

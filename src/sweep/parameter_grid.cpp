@@ -1,0 +1,241 @@
+#include "scoretrack/sweep/parameter_grid.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "scoretrack/core/error.hpp"
+
+namespace scoretrack::sweep {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+double parse_number(std::string_view text, const std::string& source, std::string_view what) {
+  double v = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) {
+    throw ConfigError(concat(source, ": range ", what, " '", text, "' is not a number"));
+  }
+  return v;
+}
+
+bool looks_integer(std::string_view s) {
+  return s.find_first_of(".eE") == std::string_view::npos;
+}
+
+std::vector<std::string> split_commas(std::string_view list, const std::string& source,
+                                      std::string_view name) {
+  std::vector<std::string> out;
+  while (true) {
+    const auto comma = list.find(',');
+    const auto item = trim(list.substr(0, comma));
+    if (item.empty()) throw ConfigError(concat(source, ": ", name, ": empty value in list"));
+    out.emplace_back(item);
+    if (comma == std::string_view::npos) break;
+    list.remove_prefix(comma + 1);
+  }
+  return out;
+}
+
+// A range "a:b:s" or a comma list.
+std::vector<std::string> values_from_text(std::string_view text, const std::string& source,
+                                          std::string_view name) {
+  text = trim(text);
+  if (text.empty()) throw ConfigError(concat(source, ": ", name, ": no values"));
+  if (text.find(':') == std::string_view::npos) return split_commas(text, source, name);
+  std::vector<std::string_view> parts;
+  std::string_view rest = text;
+  while (true) {
+    const auto colon = rest.find(':');
+    parts.push_back(trim(rest.substr(0, colon)));
+    if (colon == std::string_view::npos) break;
+    rest.remove_prefix(colon + 1);
+  }
+  if (parts.size() != 3) {
+    throw ConfigError(concat(source, ": ", name, ": a range is START:STOP:STEP, got '", text, "'"));
+  }
+  return range_values(parts[0], parts[1], parts[2], concat(source, ": ", name));
+}
+
+}  // namespace
+
+std::string canonical_parameter(std::string_view name) {
+  if (name == "activation") return "activation_threshold";
+  if (name == "deletion") return "deletion_threshold";
+  if (name == "detection") return "detection_threshold";
+  return std::string(name);
+}
+
+std::vector<std::string> range_values(std::string_view start_text, std::string_view stop_text,
+                                      std::string_view step_text, const std::string& source) {
+  const double start = parse_number(start_text, source, "start");
+  const double stop = parse_number(stop_text, source, "stop");
+  const double step = parse_number(step_text, source, "step");
+  if (!(step > 0)) throw ConfigError(concat(source, ": range step must be > 0, got '", step_text, "'"));
+  if (stop < start) {
+    throw ConfigError(concat(source, ": empty range (stop ", stop_text, " < start ", start_text, ")"));
+  }
+  // Tolerance relative to the step: 0:0.3:0.1 must include 0.3 although 3 * 0.1 > 0.3.
+  const double steps = std::floor((stop - start) / step + 1e-9);
+  if (steps > 1e6) throw ConfigError(concat(source, ": range has more than a million values"));
+  const bool integers = looks_integer(start_text) && looks_integer(stop_text) && looks_integer(step_text);
+  std::vector<std::string> out;
+  for (long k = 0; k <= static_cast<long>(steps); ++k) {
+    const double v = start + static_cast<double>(k) * step;
+    char buf[64];
+    if (integers)
+      std::snprintf(buf, sizeof buf, "%.0f", v);
+    else
+      std::snprintf(buf, sizeof buf, "%.12g", v);
+    std::string s(buf);
+    if (s == "-0") s = "0";
+    out.push_back(s);
+  }
+  return out;
+}
+
+GridAxis parse_axis(std::string_view spec, const std::string& source) {
+  const auto eq = spec.find('=');
+  if (eq == std::string_view::npos) {
+    throw ConfigError(
+        concat(source, ": expected NAME=VALUES (a range START:STOP:STEP or a list A,B,C), got '", spec, "'"));
+  }
+  const auto name = trim(spec.substr(0, eq));
+  if (name.empty()) throw ConfigError(concat(source, ": missing parameter name in '", spec, "'"));
+  GridAxis axis;
+  axis.name = canonical_parameter(name);
+  axis.values = values_from_text(spec.substr(eq + 1), source, name);
+  return axis;
+}
+
+std::vector<GridAxis> axes_from_json(const nlohmann::ordered_json& j, const std::string& source) {
+  if (!j.is_object()) throw ConfigError(source + ": a grid file must be a JSON object {parameter: values}");
+  std::vector<GridAxis> axes;
+  for (const auto& [key, v] : j.items()) {
+    GridAxis axis;
+    axis.name = canonical_parameter(key);
+    if (v.is_string()) {
+      axis.values = values_from_text(v.get<std::string>(), source, key);
+    } else if (v.is_array()) {
+      if (v.empty()) throw ConfigError(concat(source, ": \"", key, "\": no values"));
+      for (const auto& e : v) {
+        if (e.is_string())
+          axis.values.push_back(e.get<std::string>());
+        else if (e.is_null())
+          axis.values.emplace_back("none");
+        else if (e.is_number() || e.is_boolean())
+          axis.values.push_back(e.dump());
+        else
+          throw ConfigError(concat(source, ": \"", key, "\": values must be numbers, strings or null"));
+      }
+    } else if (v.is_number()) {
+      axis.values.push_back(v.dump());
+    } else {
+      throw ConfigError(
+          concat(source, ": \"", key, "\": expected a range string, a list string or an array"));
+    }
+    axes.push_back(std::move(axis));
+  }
+  return axes;
+}
+
+std::vector<GridAxis> load_grid_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path.string() + ": cannot open grid file");
+  nlohmann::ordered_json j;
+  try {
+    j = nlohmann::ordered_json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError(path.string() + ": malformed JSON at byte " + std::to_string(e.byte));
+  }
+  return axes_from_json(j, path.string());
+}
+
+ParameterGrid::ParameterGrid(tracking::TrackerConfig base, std::vector<GridAxis> axes)
+    : base_(std::move(base)), axes_(std::move(axes)) {
+  size_ = 1;
+  for (const auto& a : axes_) {
+    if (a.values.empty()) throw ConfigError("grid axis " + a.name + " has no values");
+    if (size_ > std::numeric_limits<std::uint64_t>::max() / a.values.size()) {
+      size_ = std::numeric_limits<std::uint64_t>::max();  // saturate: make_grid rejects it
+      return;
+    }
+    size_ *= a.values.size();
+  }
+}
+
+std::vector<std::size_t> ParameterGrid::coordinates(std::uint64_t index) const {
+  std::vector<std::size_t> c(axes_.size());
+  for (std::size_t k = axes_.size(); k-- > 0;) {
+    const auto n = axes_[k].values.size();
+    c[k] = static_cast<std::size_t>(index % n);
+    index /= n;
+  }
+  return c;
+}
+
+std::vector<std::pair<std::string, std::string>> ParameterGrid::parameters(std::uint64_t index) const {
+  const auto c = coordinates(index);
+  std::vector<std::pair<std::string, std::string>> out;
+  out.reserve(axes_.size());
+  for (std::size_t k = 0; k < axes_.size(); ++k) out.emplace_back(axes_[k].name, axes_[k].values[c[k]]);
+  return out;
+}
+
+tracking::TrackerConfig ParameterGrid::config(std::uint64_t index) const {
+  tracking::TrackerConfig c = base_;
+  for (const auto& [name, value] : parameters(index)) tracking::set_parameter(c, name, value);
+  tracking::validate(c);
+  return c;
+}
+
+ParameterGrid make_grid(tracking::TrackerConfig base, std::vector<GridAxis> axes, std::uint64_t max_configs) {
+  std::set<std::string> seen;
+  for (const auto& a : axes) {
+    if (!seen.insert(a.name).second) throw ConfigError("grid: parameter " + a.name + " is given twice");
+    if (a.values.empty()) throw ConfigError("grid: parameter " + a.name + " has no values");
+    std::set<std::string> distinct;
+    for (const auto& v : a.values) {
+      if (!distinct.insert(v).second)
+        throw ConfigError("grid: parameter " + a.name + " lists " + v + " twice");
+      tracking::TrackerConfig probe = base;
+      try {
+        tracking::set_parameter(probe, a.name, v);
+      } catch (const ConfigError& e) {
+        throw ConfigError(concat("grid: ", a.name, "=", v, ": ", e.what()));
+      }
+    }
+  }
+  ParameterGrid grid(std::move(base), std::move(axes));
+  if (grid.size() > max_configs) {
+    throw ConfigError("grid has " + std::to_string(grid.size()) +
+                      " configurations, more than --max-configs " + std::to_string(max_configs));
+  }
+  return grid;
+}
+
+Shard parse_shard(std::string_view text) {
+  const auto slash = text.find('/');
+  auto bad = [&] { return ConfigError(concat("--shard expects I/N with 0 <= I < N, got '", text, "'")); };
+  if (slash == std::string_view::npos) throw bad();
+  Shard s;
+  const auto a = text.substr(0, slash), b = text.substr(slash + 1);
+  auto r1 = std::from_chars(a.data(), a.data() + a.size(), s.index);
+  auto r2 = std::from_chars(b.data(), b.data() + b.size(), s.count);
+  if (a.empty() || b.empty() || r1.ec != std::errc() || r1.ptr != a.data() + a.size() ||
+      r2.ec != std::errc() || r2.ptr != b.data() + b.size() || s.count == 0 || s.index >= s.count) {
+    throw bad();
+  }
+  return s;
+}
+
+}  // namespace scoretrack::sweep

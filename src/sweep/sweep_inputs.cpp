@@ -1,0 +1,34 @@
+#include "scoretrack/sweep/sweep_inputs.hpp"
+
+namespace scoretrack::sweep {
+
+std::vector<io::Frame> frames_of(const eval::GroundTruth& gt) {
+  std::vector<io::Frame> frames;
+  frames.reserve(gt.num_samples());
+  for (const auto& scene : gt.scenes) {
+    for (std::size_t i = 0; i < scene.samples.size(); ++i) {
+      const auto& s = scene.samples[i];
+      frames.push_back({s.token, static_cast<double>(s.timestamp) * 1e-6, i == 0});
+    }
+  }
+  return frames;
+}
+
+SweepData SweepInputs::data() const {
+  SweepData d;
+  d.detections = &detections;
+  d.gt = &gt;
+  d.eval_config = eval_config;
+  return d;
+}
+
+SweepInputs load_sweep_inputs(const SweepInputRequest& r) {
+  SweepInputs in;
+  if (!r.eval_config.empty()) in.eval_config = eval::load_eval_config(r.eval_config);
+  in.gt =
+      eval::load_ground_truth({.dataroot = r.dataroot, .version = r.version, .split = r.split, .scenes = {}});
+  in.detections = DetectionStore(r.detections, frames_of(in.gt));
+  return in;
+}
+
+}  // namespace scoretrack::sweep

@@ -1,0 +1,265 @@
+// The sweep over a small simulated dataset: in-memory runs, the CLI's files, resume, shards, best.json.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "scoretrack/eval/tracking_results.hpp"
+#include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/sweep/per_class_selection.hpp"
+#include "scoretrack/sweep/results_files.hpp"
+#include "scoretrack/sweep/sweep_inputs.hpp"
+#include "scoretrack/sweep/sweep_runner.hpp"
+#include "sweep_test_support.hpp"
+
+namespace scoretrack::sweep {
+namespace {
+
+using testing::data_flags;
+using testing::fresh_dir;
+using testing::read_bytes;
+using testing::run_cli;
+using testing::simulated_data;
+
+const SweepInputs& inputs() {
+  static const SweepInputs in = load_sweep_inputs({.detections = simulated_data() / "detections.json",
+                                                   .dataroot = simulated_data(),
+                                                   .version = "v1.0-trainval",
+                                                   .split = "val",
+                                                   .eval_config = {}});
+  return in;
+}
+
+ParameterGrid small_grid() {
+  return make_grid(*tracking::preset("cbmot-score"),
+                   {parse_axis("decay=0.1:0.3:0.1"), parse_axis("score_update=mul,max"),
+                    parse_axis("max_distance.car=2,4")},
+                   100);
+}
+
+std::vector<std::uint64_t> all_indices(const ParameterGrid& g) {
+  std::vector<std::uint64_t> v;
+  for (std::uint64_t i = 0; i < g.size(); ++i) v.push_back(i);
+  return v;
+}
+
+std::string lines(const std::vector<SweepRow>& rows) {
+  std::string s;
+  for (const auto& r : rows) s += to_jsonl_line(r);
+  return s;
+}
+
+TEST(SweepInMemory, DetectionsAreLoadedForEveryFrameOfTheSplit) {
+  const auto& in = inputs();
+  EXPECT_EQ(in.gt.scenes.size(), 3u);
+  EXPECT_EQ(in.detections.size(), 30u);
+  EXPECT_EQ(in.detections.stats().frames_without_detections, 0u);
+  EXPECT_GT(in.detections.stats().boxes, 300u);
+}
+
+TEST(SweepInMemory, ResultsDoNotDependOnTheJobCount) {
+  const auto grid = small_grid();
+  const auto data = inputs().data();
+  SweepRunOptions one, three;
+  one.jobs = 1;
+  three.jobs = 3;
+  const auto a = run_configurations(data, grid, all_indices(grid), one);
+  const auto b = run_configurations(data, grid, all_indices(grid), three);
+  ASSERT_EQ(a.rows.size(), grid.size());
+  EXPECT_EQ(lines(a.rows), lines(b.rows));
+  // The grid does something: not every configuration scores the same.
+  std::set<double> amotas;
+  for (const auto& r : a.rows) amotas.insert(r.metric(eval::Metric::amota));
+  EXPECT_GT(amotas.size(), 1u);
+}
+
+TEST(SweepInMemory, InMemoryTrackingMatchesTheTrackCommandAndFileEvaluation) {
+  // The sweep's in-memory path and `scoretrack track` + loading the file must score identically.
+  const auto dir = fresh_dir("track_parity");
+  const auto config = small_grid().config(3);
+  io::write_file_atomically(dir / "c.json", tracking::to_json(config).dump());
+  const auto r = run_cli("track --config " + (dir / "c.json").string() + " --detections " +
+                         (simulated_data() / "detections.json").string() + " --frames " +
+                         (simulated_data() / "frames_meta.json").string() + " --output " +
+                         (dir / "tracks.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto& in = inputs();
+  const auto from_file =
+      eval::evaluate(in.gt, eval::load_tracking_results(dir / "tracks.json", in.gt, in.eval_config),
+                     in.eval_config, {.threads = 1});
+  const auto in_memory = evaluate_config(in.data(), config);
+  for (std::size_t k = 0; k < eval::kNumMetrics; ++k) {
+    const double x = from_file.aggregated[k], y = in_memory.result.aggregated[k];
+    if (std::isnan(x)) {
+      EXPECT_TRUE(std::isnan(y)) << eval::kMetricNames[k];
+    } else {
+      EXPECT_EQ(x, y) << eval::kMetricNames[k];
+    }
+  }
+}
+
+TEST(PerClass, TrackingClassesSeparatelyWithOneConfigEqualsTheFullRun) {
+  const auto config = small_grid().config(0);
+  const auto& in = inputs();
+  const auto full = evaluate_config(in.data(), config).result;
+  std::map<ObjectClass, tracking::TrackerConfig> configs;
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) configs.emplace(static_cast<ObjectClass>(c), config);
+  const auto separate = evaluate_results(in.data(), track_classes_separately(in.detections, configs, 500), 1);
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+    for (const auto m : {eval::Metric::amota, eval::Metric::mota, eval::Metric::ids}) {
+      const double x = full.label_metrics[eval::metric_index(m)][c];
+      const double y = separate.label_metrics[eval::metric_index(m)][c];
+      if (std::isnan(x)) {
+        EXPECT_TRUE(std::isnan(y));
+      } else {
+        EXPECT_EQ(x, y) << kClassNames[c] << " " << eval::metric_name(m);
+      }
+    }
+  }
+}
+
+TEST(PerClass, EachClassTakesItsBestRowAndTheCombinationIsEvaluated) {
+  const auto grid = small_grid();
+  const auto data = inputs().data();
+  SweepRunOptions opt;
+  opt.jobs = 2;
+  const auto rows = merge_rows(run_configurations(data, grid, all_indices(grid), opt).rows);
+  const auto best = rank_rows(rows, eval::Metric::amota).front();
+  const auto outcome = evaluate_per_class(data, rows, best, eval::Metric::amota, grid.base(), 1);
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+    const double chosen = rows[outcome.class_rows[c]].class_amota[c];
+    for (const auto& r : rows) {
+      if (!std::isnan(r.class_amota[c])) {
+        EXPECT_LE(r.class_amota[c], chosen) << kClassNames[c];
+      }
+    }
+    // Per-class tracking reproduces each chosen row's class AMOTA (class gating, no box limit hit).
+    const double combined = outcome.per_class_tracking.label_metrics[0][c];
+    if (std::isnan(chosen)) {
+      EXPECT_TRUE(std::isnan(combined));
+    } else {
+      EXPECT_EQ(combined, chosen) << kClassNames[c];
+    }
+  }
+  // The single config shares the best row's decay and update; its car gate is the best car gate.
+  const auto best_config = row_config(rows[best], grid.base());
+  EXPECT_EQ(outcome.single_config.decay, best_config.decay);
+  EXPECT_EQ(outcome.single_config.score_update, best_config.score_update);
+  EXPECT_GE(outcome.single_config_result.overall(eval::Metric::amota) + 1e-12,
+            rows[best].metric(eval::Metric::amota));
+  // And it was evaluated, not assumed: a fresh run of it gives the same numbers.
+  const auto again = evaluate_config(data, outcome.single_config).result;
+  EXPECT_EQ(again.overall(eval::Metric::amota), outcome.single_config_result.overall(eval::Metric::amota));
+}
+
+const char* kGridFlags = "--config cbmot-score --grid decay=0.1:0.3:0.1 --grid score_update=mul,max";
+
+TEST(SweepCommand, WritesResultsAndABestConfigThatReproducesTheBestRow) {
+  const auto out = fresh_dir("cli_best");
+  const auto r = run_cli("sweep " + data_flags() + " " + kGridFlags + " --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("rank"), std::string::npos) << r.output;
+  const auto rows = read_results(out);
+  ASSERT_EQ(rows.size(), 6u);
+  for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(rows[i].index, i);
+  const auto csv = read_bytes(out / kResultsCsv);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+  EXPECT_TRUE(csv.starts_with("index,decay,score_update,amota,amotp,")) << csv.substr(0, 80);
+  EXPECT_NE(csv.find("amota.car"), std::string::npos);
+
+  const auto best = rows[rank_rows(rows, eval::Metric::amota).front()];
+  const auto config = tracking::load_config_file((out / kBestConfig).string());
+  const auto ev = evaluate_config(inputs().data(), config);
+  const auto again = make_row(best.index, best.params, tracking::to_json(config), ev.result);
+  EXPECT_EQ(to_jsonl_line(again), to_jsonl_line(best));
+}
+
+TEST(SweepCommand, FilesAreIdenticalForOneAndTwoJobs) {
+  const auto a = fresh_dir("cli_jobs1"), b = fresh_dir("cli_jobs2");
+  ASSERT_EQ(run_cli("sweep " + data_flags() + " " + kGridFlags + " --jobs 1 --out " + a.string()).exit_code,
+            0);
+  ASSERT_EQ(run_cli("sweep " + data_flags() + " " + kGridFlags + " --jobs 2 --out " + b.string()).exit_code,
+            0);
+  for (const char* f : {kResultsJsonl, kResultsCsv, kBestConfig})
+    EXPECT_EQ(read_bytes(a / f), read_bytes(b / f)) << f;
+}
+
+TEST(SweepCommand, ResumeSkipsConfigurationsAlreadyInTheResults) {
+  const auto out = fresh_dir("cli_resume");
+  ASSERT_EQ(
+      run_cli("sweep " + data_flags() + " --config cbmot-score --grid decay=0.1,0.2 --out " + out.string())
+          .exit_code,
+      0);
+  // Mark a finished row: if it were re-run, the mark would be overwritten.
+  auto text = read_bytes(out / kResultsJsonl);
+  const auto first_end = text.find('\n');
+  auto row = nlohmann::json::parse(text.substr(0, first_end));
+  row["metrics"]["amotp"] = 123.0;
+  text = row.dump() + text.substr(first_end);
+  io::write_file_atomically(out / kResultsJsonl, text);
+
+  const auto r = run_cli("sweep " + data_flags() + " --config cbmot-score --grid decay=0.1,0.2,0.3 --out " +
+                         out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 already done, 1 to run"), std::string::npos) << r.output;
+  const auto rows = read_results(out);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].metric(eval::Metric::amotp), 123.0);
+  EXPECT_EQ(rows[2].params[0].second, "0.3");
+}
+
+TEST(SweepCommand, ShardsMergeIntoTheFullSweep) {
+  const auto full = fresh_dir("cli_full"), s0 = fresh_dir("cli_s0"), s1 = fresh_dir("cli_s1"),
+             merged = fresh_dir("cli_merged");
+  ASSERT_EQ(run_cli("sweep " + data_flags() + " " + kGridFlags + " --out " + full.string()).exit_code, 0);
+  ASSERT_EQ(
+      run_cli("sweep " + data_flags() + " " + kGridFlags + " --shard 0/2 --out " + s0.string()).exit_code, 0);
+  ASSERT_EQ(
+      run_cli("sweep " + data_flags() + " " + kGridFlags + " --shard 1/2 --out " + s1.string()).exit_code, 0);
+  EXPECT_EQ(read_results(s0).size(), 3u);
+  EXPECT_EQ(read_results(s1).size(), 3u);
+  const auto r = run_cli("sweep merge " + s0.string() + " " + s1.string() + " --out " + merged.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {kResultsJsonl, kResultsCsv, kBestConfig}) {
+    EXPECT_EQ(read_bytes(full / f), read_bytes(merged / f)) << f;
+  }
+}
+
+TEST(SweepCommand, PerClassWritesTheEvaluatedCombination) {
+  const auto out = fresh_dir("cli_per_class");
+  const auto r = run_cli("sweep " + data_flags() +
+                         " --config cbmot-score --grid decay=0.1,0.3 --grid max_distance.car=2,4 "
+                         "--grid max_distance.pedestrian=0.5,1.5 --per-class --out " +
+                         out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto report = nlohmann::json::parse(read_bytes(out / "best_per_class.json"));
+  EXPECT_TRUE(report["per_class_tracking"]["metrics"]["amota"].is_number());
+  EXPECT_TRUE(report["single_config"]["metrics"]["amota"].is_number());
+  const auto config = tracking::load_config_file((out / kBestConfig).string());
+  EXPECT_EQ(tracking::to_json(config), report["single_config"]["config"]);
+  const auto ev = evaluate_config(inputs().data(), config).result;
+  EXPECT_EQ(ev.overall(eval::Metric::amota), report["single_config"]["metrics"]["amota"].get<double>());
+}
+
+TEST(SweepCommand, BadGridsFailBeforeAnyDataIsRead) {
+  const std::string missing =
+      "--detections /nonexistent/d.json --dataroot /nonexistent --out /tmp/unused_sweep_out";
+  auto r = run_cli("sweep " + missing + " --grid decya=0,1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("decya"), std::string::npos) << r.output;
+  r = run_cli("sweep " + missing + " --grid decay=0:0.1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("START:STOP:STEP"), std::string::npos) << r.output;
+  r = run_cli("sweep " + missing + " --grid decay=0.5:0.1:0.1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("empty range"), std::string::npos) << r.output;
+  r = run_cli("sweep " + missing + " --grid decay=0:1:0.01 --grid max_age=1:200:1 --max-configs 10000");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("more than --max-configs"), std::string::npos) << r.output;
+  r = run_cli("sweep " + missing + " --grid decay=0,1 --metric amotaa");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("unknown metric"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists("/tmp/unused_sweep_out"));
+}
+
+}  // namespace
+}  // namespace scoretrack::sweep

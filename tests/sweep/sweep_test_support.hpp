@@ -1,0 +1,63 @@
+#pragma once
+// Shared helpers of the sweep tests: the scoretrack binary, and a small simulated dataset made once per
+// test binary with `scoretrack simulate`.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace scoretrack::sweep::testing {
+
+struct CommandResult {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+
+inline CommandResult run_cli(const std::string& args) {
+  const std::string cmd = std::string(SCORETRACK_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+inline std::string read_bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("scoretrack_sweep_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// 3 val scenes of 10 samples, up to 60 detections each; generated on first use.
+inline const std::filesystem::path& simulated_data() {
+  static const std::filesystem::path dir = [] {
+    const auto d = fresh_dir("data");
+    const auto r = run_cli("simulate --out " + d.string() +
+                           " --scenes 3 --seed 11 --samples-per-scene 10 --boxes-per-sample 60");
+    if (r.exit_code != 0) throw std::runtime_error("scoretrack simulate failed: " + r.output);
+    return d;
+  }();
+  return dir;
+}
+
+inline std::string data_flags() {
+  const auto& d = simulated_data();
+  return "--detections " + (d / "detections.json").string() + " --dataroot " + d.string() +
+         " --version v1.0-trainval --split val";
+}
+
+}  // namespace scoretrack::sweep::testing
