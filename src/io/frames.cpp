@@ -84,6 +84,24 @@ std::string get_string_field(simdjson::ondemand::object& obj, const char* key, c
   return std::string(v);
 }
 
+// Calls `fn(record, index)` for every object of a table (a JSON array of records). Tables needed for the
+// frame order are small (sample.json of v1.0-trainval is about 10 MB), so one parse of the file is fine.
+template <typename Fn>
+void for_each_record(const std::string& file, Fn&& fn) {
+  auto text = load_table(file);
+  simdjson::ondemand::parser parser;
+  try {
+    auto doc = parser.iterate(text);
+    std::size_t i = 0;
+    for (auto rec : doc.get_array()) {
+      simdjson::ondemand::object obj = rec.get_object();
+      fn(obj, i++);
+    }
+  } catch (const simdjson::simdjson_error& e) {
+    throw InputError(file, "", std::string("malformed table: ") + e.what());
+  }
+}
+
 }  // namespace
 
 std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, const std::string& version,
@@ -99,54 +117,31 @@ std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, con
   };
   std::unordered_map<std::string, SceneRecord> scenes;
   std::unordered_map<std::string, std::string> scene_token_by_name;
-  {
-    const auto file = (dir / "scene.json").string();
-    auto text = load_table(file);
-    simdjson::ondemand::parser parser;
-    try {
-      auto doc = parser.iterate(text);
-      std::size_t i = 0;
-      for (auto rec : doc.get_array()) {
-        simdjson::ondemand::object obj = rec.get_object();
-        SceneRecord s;
-        const std::string token = get_string_field(obj, "token", file, i);
-        const std::string name = get_string_field(obj, "name", file, i);
-        s.first_sample = get_string_field(obj, "first_sample_token", file, i);
-        s.last_sample = get_string_field(obj, "last_sample_token", file, i);
-        std::int64_t n = -1;
-        if (!obj["nbr_samples"].get_int64().get(n)) s.nbr_samples = n;
-        scene_token_by_name[name] = token;
-        scenes.emplace(name, std::move(s));
-        ++i;
-      }
-    } catch (const simdjson::simdjson_error& e) {
-      throw InputError(file, "", std::string("malformed table: ") + e.what());
-    }
-  }
+  const auto scene_file = (dir / "scene.json").string();
+  for_each_record(scene_file, [&](simdjson::ondemand::object& obj, std::size_t i) {
+    SceneRecord s;
+    const std::string token = get_string_field(obj, "token", scene_file, i);
+    const std::string name = get_string_field(obj, "name", scene_file, i);
+    s.first_sample = get_string_field(obj, "first_sample_token", scene_file, i);
+    s.last_sample = get_string_field(obj, "last_sample_token", scene_file, i);
+    std::int64_t n = -1;
+    if (!obj["nbr_samples"].get_int64().get(n)) s.nbr_samples = n;
+    scene_token_by_name[name] = token;
+    scenes.emplace(name, std::move(s));
+  });
   std::unordered_map<std::string, SampleRecord> samples;
-  {
-    const auto file = (dir / "sample.json").string();
-    auto text = load_table(file);
-    simdjson::ondemand::parser parser;
-    try {
-      auto doc = parser.iterate(text);
-      std::size_t i = 0;
-      for (auto rec : doc.get_array()) {
-        simdjson::ondemand::object obj = rec.get_object();
-        SampleRecord s;
-        const std::string token = get_string_field(obj, "token", file, i);
-        if (obj["timestamp"].get_int64().get(s.timestamp)) {
-          throw InputError(file, "record " + std::to_string(i) + " (token " + token + ")", "\"timestamp\" must be an integer");
-        }
-        s.scene_token = get_string_field(obj, "scene_token", file, i);
-        s.next = get_string_field(obj, "next", file, i);
-        samples.emplace(token, std::move(s));
-        ++i;
-      }
-    } catch (const simdjson::simdjson_error& e) {
-      throw InputError(file, "", std::string("malformed table: ") + e.what());
+  const auto sample_table = (dir / "sample.json").string();
+  for_each_record(sample_table, [&](simdjson::ondemand::object& obj, std::size_t i) {
+    SampleRecord s;
+    const std::string token = get_string_field(obj, "token", sample_table, i);
+    if (obj["timestamp"].get_int64().get(s.timestamp)) {
+      throw InputError(sample_table, "record " + std::to_string(i) + " (token " + token + ")",
+                       "\"timestamp\" must be an integer");
     }
-  }
+    s.scene_token = get_string_field(obj, "scene_token", sample_table, i);
+    s.next = get_string_field(obj, "next", sample_table, i);
+    samples.emplace(token, std::move(s));
+  });
 
   std::vector<Frame> frames;
   const std::string sample_file = (dir / "sample.json").string();
