@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.hpp"
 #include "progress.hpp"
@@ -86,27 +87,31 @@ void run_sweep(const SweepArgs& a) {
   spdlog::info("sweep: {} configurations in the grid, {} in shard {}/{}, {} already done, {} to run",
                grid.size(), shard_size, shard.index, shard.count, plan.done.size(), plan.todo.size());
 
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto inputs = sweep::load_sweep_inputs({.detections = a.detections,
-                                                .dataroot = a.dataroot,
-                                                .version = a.version,
-                                                .split = a.split,
-                                                .eval_config = a.eval_config});
-  const auto data = inputs.data();
-  const auto& gt = inputs.gt;
-  const auto& detections = inputs.detections;
-  spdlog::info(
-      "sweep: ground truth of {} scenes ({} samples) and {} detections loaded in {:.1f} s ({:.0f} MB of "
-      "boxes)",
-      gt.scenes.size(), gt.num_samples(), detections.stats().boxes, since(t0),
-      detections.memory_bytes() / 1e6);
-  const auto& ds = detections.stats();
-  if (ds.frames_without_detections) {
-    spdlog::warn("{} of {} frames have no detections in {}; tracked as empty frames",
-                 ds.frames_without_detections, detections.size(), a.detections);
+  // Data are loaded only when something needs them (a finished sweep re-run just rewrites the outputs).
+  std::optional<sweep::SweepInputs> inputs;
+  sweep::SweepData data;
+  if (!plan.todo.empty() || a.per_class) {
+    const auto t0 = std::chrono::steady_clock::now();
+    inputs = sweep::load_sweep_inputs({.detections = a.detections,
+                                       .dataroot = a.dataroot,
+                                       .version = a.version,
+                                       .split = a.split,
+                                       .eval_config = a.eval_config});
+    data = inputs->data();
+    const auto& ds = inputs->detections.stats();
+    spdlog::info(
+        "sweep: ground truth of {} scenes ({} samples) and {} detections loaded in {:.1f} s ({:.0f} MB of "
+        "boxes)",
+        inputs->gt.scenes.size(), inputs->gt.num_samples(), ds.boxes, since(t0),
+        inputs->detections.memory_bytes() / 1e6);
+    if (ds.frames_without_detections) {
+      spdlog::warn("{} of {} frames have no detections in {}; tracked as empty frames",
+                   ds.frames_without_detections, inputs->detections.size(), a.detections);
+    }
+    if (ds.extra_samples) {
+      spdlog::warn("{} samples of {} are not in split {}; skipped", ds.extra_samples, a.detections, a.split);
+    }
   }
-  if (ds.extra_samples)
-    spdlog::warn("{} samples of {} are not in split {}; skipped", ds.extra_samples, a.detections, a.split);
 
   auto all_rows = [&](const std::vector<sweep::SweepRow>& finished) {
     std::vector<sweep::SweepRow> rows = plan.done;
@@ -142,9 +147,10 @@ void run_sweep(const SweepArgs& a) {
   if (!run.rows.empty()) {
     const double n = static_cast<double>(run.rows.size());
     spdlog::info(
-        "sweep: {} configurations in {:.1f} s wall, {:.2f} s per configuration; per configuration (one job): "
-        "tracking {:.2f} s, evaluation {:.2f} s",
-        run.rows.size(), run.wall_seconds, run.wall_seconds / n, run.track_seconds / n, run.eval_seconds / n);
+        "sweep: {} configurations in {:.1f} s wall, {:.2f} s per configuration; per configuration and job: "
+        "tracking {:.2f} s wall / {:.2f} s CPU, evaluation {:.2f} s wall / {:.2f} s CPU",
+        run.rows.size(), run.wall_seconds, run.wall_seconds / n, run.track_seconds / n,
+        run.track_cpu_seconds / n, run.eval_seconds / n, run.eval_cpu_seconds / n);
   }
   if (rows.empty()) return;
   // Best and table over this grid's rows (rows of other grids stay in the files only).

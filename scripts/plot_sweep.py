@@ -7,7 +7,7 @@
   plot_sweep.py SWEEP_DIR --x decay --y score_update [--metric amota] [--out heat.png]
       a heatmap of the metric over two parameters (best over the others).
 
-Needs matplotlib (Debian: apt-get install python3-matplotlib).
+Needs matplotlib (Debian: apt-get install python3-matplotlib; that one belongs to /usr/bin/python3).
 """
 import argparse
 import csv
@@ -67,7 +67,8 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
-        sys.exit("plot_sweep.py needs matplotlib (Debian: apt-get install python3-matplotlib)")
+        sys.exit("plot_sweep.py needs matplotlib (Debian: apt-get install python3-matplotlib, then run it with "
+                 "/usr/bin/python3 if `python3` is another interpreter)")
 
     rows = read_rows(args.sweep_dir)
     if not rows:

@@ -1,7 +1,9 @@
 #include "scoretrack/sweep/config_evaluation.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <ctime>
 #include <numeric>
 
 #include "scoretrack/core/error.hpp"
@@ -13,16 +15,25 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-eval::TrackBox track_box(const TrackedBox& t, const std::string& id_prefix) {
-  eval::TrackBox b;
+// The evaluation's box of a tracker output box; ids as decimal text after `id_prefix`.
+void append_track_box(std::vector<eval::TrackBox>& out, const TrackedBox& t, const std::string& id_prefix) {
+  eval::TrackBox& b = out.emplace_back();
   b.translation = t.box.translation;
   b.size = t.box.size;
   b.rotation = t.box.rotation;
   b.velocity = t.box.velocity;
-  b.tracking_id = id_prefix + std::to_string(t.id);
+  char digits[24];
+  const auto end = std::to_chars(digits, digits + sizeof digits, t.id).ptr;
+  b.tracking_id.reserve(id_prefix.size() + static_cast<std::size_t>(end - digits));
+  b.tracking_id.append(id_prefix).append(digits, end);
   b.name = t.box.name;
   b.score = t.box.score;
-  return b;
+}
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 }  // namespace
@@ -34,7 +45,7 @@ eval::TrackingResults track_in_memory(const DetectionStore& detections, const tr
   auto sink = [&](const io::Frame& frame, std::span<const tracking::TrackOutput> boxes) {
     auto& out = results.samples[frame.token];
     out.reserve(boxes.size());
-    for (const auto& t : boxes) out.push_back(track_box(t, id_prefix));
+    for (const auto& t : boxes) append_track_box(out, t, id_prefix);
   };
   tracking::FrameLoop loop(config, sink);
   std::vector<Box> input;
@@ -93,16 +104,76 @@ eval::EvalResult evaluate_results(const SweepData& data, eval::TrackingResults&&
   return res;
 }
 
+std::vector<eval::GroundTruth> split_by_scene(const eval::GroundTruth& gt) {
+  std::vector<eval::GroundTruth> out(gt.scenes.size());
+  for (std::size_t i = 0; i < gt.scenes.size(); ++i) {
+    out[i].split = gt.split;
+    out[i].custom_split = gt.custom_split;
+    out[i].scenes = {gt.scenes[i]};
+    out[i].build_index();
+  }
+  return out;
+}
+
 ConfigEvaluation evaluate_config(const SweepData& data, const tracking::TrackerConfig& config,
                                  unsigned eval_threads) {
-  if (!data.detections || !data.gt) throw Error("evaluate_config: sweep data not loaded");
+  if (!data.detections || !data.gt || !data.scene_gts) throw Error("evaluate_config: sweep data not loaded");
+  const DetectionStore& dets = *data.detections;
+  const auto& scene_gts = *data.scene_gts;
+  if (static_cast<std::size_t>(config.max_boxes_per_sample) > data.eval_config.max_boxes_per_sample) {
+    throw ConfigError("max_boxes_per_sample " + std::to_string(config.max_boxes_per_sample) +
+                      " exceeds the evaluation's limit of " +
+                      std::to_string(data.eval_config.max_boxes_per_sample));
+  }
   ConfigEvaluation out;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto results = track_in_memory(*data.detections, config, &out.stats);
-  out.track_seconds = seconds_since(t0);
-  const auto t1 = std::chrono::steady_clock::now();
-  out.result = evaluate_results(data, std::move(results), eval_threads);
-  out.eval_seconds = seconds_since(t1);
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_seconds();
+  double track_wall = 0, track_cpu = 0;
+
+  eval::TrackingResults scene_results;
+  auto sink = [&](const io::Frame& frame, std::span<const tracking::TrackOutput> boxes) {
+    auto& v = scene_results.samples[frame.token];
+    v.reserve(boxes.size());
+    for (const auto& t : boxes) append_track_box(v, t, "");
+  };
+  tracking::FrameLoop loop(config, sink);
+  std::vector<Box> input;
+  std::vector<eval::SceneTracks> scenes;
+  scenes.reserve(scene_gts.size());
+  std::size_t frame = 0;
+  std::uint64_t total_boxes = 0;
+  for (const auto& scene_gt : scene_gts) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = thread_cpu_seconds();
+    scene_results.samples.clear();
+    std::size_t boxes = 0;
+    for (const auto& sample : scene_gt.scenes.front().samples) {
+      if (frame >= dets.size() || dets.frames()[frame].token != sample.token) {
+        throw Error("evaluate_config: detection frames are not in the ground truth's sample order");
+      }
+      dets.expand(frame, input);
+      loop.process(dets.frames()[frame], input, dets.found(frame));
+      boxes += scene_results.samples[sample.token].size();
+      ++frame;
+    }
+    track_wall += seconds_since(t0);
+    track_cpu += thread_cpu_seconds() - c0;
+    total_boxes += boxes;
+    if (boxes > 0)
+      eval::validate_tracking_results(scene_results, scene_gt, data.eval_config, "tracker output");
+    auto built = eval::build_scene_tracks(scene_gt, scene_results, data.eval_config);
+    scenes.push_back(std::move(built.front()));
+  }
+  if (total_boxes == 0) throw InputError("tracker output", "results", "the results contain no box at all");
+  eval::EvalOptions options;
+  options.threads = eval_threads;
+  out.result = eval::evaluate_tracks(scenes, data.eval_config, options);
+  out.result.meta_json = data.meta_json;
+  out.stats = loop.stats();
+  out.track_seconds = track_wall;
+  out.track_cpu_seconds = track_cpu;
+  out.eval_seconds = seconds_since(start) - track_wall;
+  out.eval_cpu_seconds = thread_cpu_seconds() - cpu_start - track_cpu;
   return out;
 }
 

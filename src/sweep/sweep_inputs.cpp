@@ -18,6 +18,7 @@ SweepData SweepInputs::data() const {
   SweepData d;
   d.detections = &detections;
   d.gt = &gt;
+  d.scene_gts = &scene_gts;
   d.eval_config = eval_config;
   return d;
 }
@@ -27,6 +28,7 @@ SweepInputs load_sweep_inputs(const SweepInputRequest& r) {
   if (!r.eval_config.empty()) in.eval_config = eval::load_eval_config(r.eval_config);
   in.gt =
       eval::load_ground_truth({.dataroot = r.dataroot, .version = r.version, .split = r.split, .scenes = {}});
+  in.scene_gts = split_by_scene(in.gt);
   in.detections = DetectionStore(r.detections, frames_of(in.gt));
   return in;
 }

@@ -60,7 +60,7 @@ SweepRunResult run_configurations(const SweepData& data, const ParameterGrid& gr
   std::exception_ptr error;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
-  double track_seconds = 0, eval_seconds = 0;
+  double track_seconds = 0, eval_seconds = 0, track_cpu = 0, eval_cpu = 0;
 
   auto worker = [&] {
     for (std::size_t k; !stop && (k = next.fetch_add(1)) < total;) {
@@ -73,6 +73,8 @@ SweepRunResult run_configurations(const SweepData& data, const ParameterGrid& gr
         slots[k] = std::move(row);
         track_seconds += ev.track_seconds;
         eval_seconds += ev.eval_seconds;
+        track_cpu += ev.track_cpu_seconds;
+        eval_cpu += ev.eval_cpu_seconds;
         ++finished;
       } catch (...) {
         const std::lock_guard lock(mutex);
@@ -123,6 +125,8 @@ SweepRunResult run_configurations(const SweepData& data, const ParameterGrid& gr
   for (auto& s : slots) out.rows.push_back(std::move(*s));
   out.track_seconds = track_seconds;
   out.eval_seconds = eval_seconds;
+  out.track_cpu_seconds = track_cpu;
+  out.eval_cpu_seconds = eval_cpu;
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -13,8 +13,11 @@ namespace scoretrack::sweep {
 
 // Everything a configuration is evaluated against; loaded once per sweep.
 struct SweepData {
-  const DetectionStore* detections = nullptr;
+  const DetectionStore* detections = nullptr;  // frames in the order of gt's scenes and samples
   const eval::GroundTruth* gt = nullptr;
+  // gt split into one GroundTruth per scene (split_by_scene), so that a configuration can be tracked
+  // and turned into SceneTracks scene by scene: only one scene's tracker output is alive at a time.
+  const std::vector<eval::GroundTruth>* scene_gts = nullptr;
   eval::EvalConfig eval_config = eval::default_eval_config();
   std::string meta_json = "{}";
 };
@@ -22,8 +25,10 @@ struct SweepData {
 struct ConfigEvaluation {
   eval::EvalResult result;
   tracking::TrackRunStats stats;
-  double track_seconds = 0.0;
+  double track_seconds = 0.0;  // wall clock
   double eval_seconds = 0.0;
+  double track_cpu_seconds = 0.0;  // CPU time of the calling thread (meaningful with eval_threads == 1)
+  double eval_cpu_seconds = 0.0;
 };
 
 // Runs the FrameLoop over every stored frame. Tracking ids are "<prefix><id>".
@@ -45,6 +50,13 @@ eval::TrackingResults track_classes_separately(const DetectionStore& detections,
 eval::EvalResult evaluate_results(const SweepData& data, eval::TrackingResults&& results,
                                   unsigned eval_threads);
 
+// One GroundTruth per scene of `gt` (same split name and custom flag).
+std::vector<eval::GroundTruth> split_by_scene(const eval::GroundTruth& gt);
+
+// Tracks scene by scene, building each scene's SceneTracks (eval::build_scene_tracks on that scene) as
+// soon as its frames are tracked, then runs the metrics (eval::evaluate_tracks). Equal to
+// evaluate_results(track_in_memory(...)) since the devkit's track building is per scene; needs
+// data.scene_gts. The submission checks run per scene (the "no box at all" check on the whole).
 ConfigEvaluation evaluate_config(const SweepData& data, const tracking::TrackerConfig& config,
                                  unsigned eval_threads = 1);
 

@@ -23,6 +23,7 @@ struct SweepInputRequest {
 
 struct SweepInputs {
   eval::GroundTruth gt;
+  std::vector<eval::GroundTruth> scene_gts;  // split_by_scene(gt)
   DetectionStore detections;
   eval::EvalConfig eval_config = eval::default_eval_config();
 

@@ -31,8 +31,11 @@ struct SweepRunOptions {
 
 struct SweepRunResult {
   std::vector<SweepRow> rows;  // in the order of `indices`
-  double track_seconds = 0.0;  // summed over configurations (CPU time of the jobs)
+  // Summed over configurations: wall clock of the jobs, and their threads' CPU time.
+  double track_seconds = 0.0;
   double eval_seconds = 0.0;
+  double track_cpu_seconds = 0.0;
+  double eval_cpu_seconds = 0.0;
   double wall_seconds = 0.0;
 };
 
