@@ -17,13 +17,13 @@ for preset in cbmot-count cbmot-score; do
     --output-dir "$out/eval-$preset"
 done
 echo
-echo "== summary (data_samples/: $(grep -c '"token"' "$data/v1.0-trainval/scene.json") scenes; see data_samples/README.md)"
-python3 - "$out" <<'PY'
-import json, sys
-out = sys.argv[1]
-rows = [(p, json.load(open(f"{out}/eval-{p}/metrics_summary.json"))) for p in ("cbmot-count", "cbmot-score")]
-print(f"{'preset':<14}{'AMOTA':>8}{'AMOTP':>8}{'MOTA':>8}{'recall':>8}{'IDS':>7}{'FRAG':>7}")
-for p, m in rows:
-    print(f"{p:<14}{m['amota']:8.3f}{m['amotp']:8.3f}{m['mota']:8.3f}{m['recall']:8.3f}{m['ids']:7.0f}{m['frag']:7.0f}")
-print(f"outputs in {out}")
-PY
+metric() {  # file key: the top-level number of a metrics_summary.json
+  sed -n "s/^  \"$2\": \([-0-9.eE+NaN]*\),\{0,1\}$/\1/p" "$1" | head -1
+}
+echo "== summary: data_samples/ (see data_samples/README.md), outputs in $out"
+printf "%-14s %8s %8s %8s %8s %6s %6s\n" preset AMOTA AMOTP MOTA recall IDS FRAG
+for preset in cbmot-count cbmot-score; do
+  f=$out/eval-$preset/metrics_summary.json
+  printf "%-14s %8.3f %8.3f %8.3f %8.3f %6.0f %6.0f\n" "$preset" "$(metric "$f" amota)" "$(metric "$f" amotp)" \
+    "$(metric "$f" mota)" "$(metric "$f" recall)" "$(metric "$f" ids)" "$(metric "$f" frag)"
+done
