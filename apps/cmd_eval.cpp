@@ -48,13 +48,16 @@ void run_eval(const EvalArgs& a) {
   } else {
     throw ConfigError("--motmetrics-compat: expected 1.4 or 1.1, got '" + a.compat + "'");
   }
-  const eval::EvalConfig cfg = a.config.empty() ? eval::default_eval_config() : eval::load_eval_config(a.config);
-  if (!std::filesystem::is_regular_file(a.results)) throw InputError(a.results, "", "results file does not exist");
+  const eval::EvalConfig cfg =
+      a.config.empty() ? eval::default_eval_config() : eval::load_eval_config(a.config);
+  if (!std::filesystem::is_regular_file(a.results))
+    throw InputError(a.results, "", "results file does not exist");
 
   eval::GtLoadRequest req{a.dataroot, a.version, a.split, comma_list(a.scenes)};
   if (!a.scenes.empty() && req.scenes.empty()) throw ConfigError("--scenes: no scene names given");
   // The tables and the submission are independent reads: load them side by side.
-  auto results_future = std::async(std::launch::async, [&] { return eval::read_tracking_submission(a.results); });
+  auto results_future =
+      std::async(std::launch::async, [&] { return eval::read_tracking_submission(a.results); });
   eval::GroundTruth gt;
   try {
     gt = eval::load_ground_truth(req);
@@ -71,8 +74,8 @@ void run_eval(const EvalArgs& a) {
 
   eval::FilterCounts gc, pc;
   const auto scenes = eval::build_scene_tracks(gt, results, cfg, &gc, &pc, options.threads);
-  spdlog::info("GT boxes: {} -> range {} -> points {} -> racks {} -> interpolated {}", gc.total, gc.after_range,
-               gc.after_points, gc.after_racks, gc.after_interpolation);
+  spdlog::info("GT boxes: {} -> range {} -> points {} -> racks {} -> interpolated {}", gc.total,
+               gc.after_range, gc.after_points, gc.after_racks, gc.after_interpolation);
   spdlog::info("predicted boxes: {} -> range {} -> racks {} -> interpolated {}", pc.total, pc.after_range,
                pc.after_racks, pc.after_interpolation);
   eval::EvalResult result = eval::evaluate_tracks(scenes, cfg, options);
@@ -90,7 +93,8 @@ void run_eval(const EvalArgs& a) {
   std::vector<std::pair<std::filesystem::path, std::string>> files = {
       {out_dir / "metrics_summary.json", eval::metrics_summary_json(result)},
       {out_dir / "metrics_details.json", eval::metrics_details_json(result)}};
-  if (a.per_scene) files.emplace_back(out_dir / "metrics_per_scene.json", eval::per_scene_metrics_json(per_scene));
+  if (a.per_scene)
+    files.emplace_back(out_dir / "metrics_per_scene.json", eval::per_scene_metrics_json(per_scene));
   std::vector<io::AtomicFile> pending;
   pending.reserve(files.size());
   for (const auto& [path, text] : files) {
@@ -114,14 +118,17 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--version", args->version, "Database version folder")->capture_default_str();
   cmd->add_option("--split", args->split, "Split to evaluate (official, or a name from VERSION/splits.json)")
       ->capture_default_str();
-  cmd->add_option("--output-dir", args->output_dir, "Folder for metrics_summary.json and metrics_details.json")
+  cmd->add_option("--output-dir", args->output_dir,
+                  "Folder for metrics_summary.json and metrics_details.json")
       ->required();
   cmd->add_option("--scenes", args->scenes, "Comma-separated scene names instead of --split");
   cmd->add_option("--config", args->config, "Evaluation config JSON (default: tracking_nips_2019)");
-  cmd->add_option("--motmetrics-compat", args->compat,
-                  "motmetrics matching rule: 1.4 (devkit today) or 1.1 (<=1.1.3, published CenterPoint/CBMOT numbers)")
+  cmd->add_option(
+         "--motmetrics-compat", args->compat,
+         "motmetrics matching rule: 1.4 (devkit today) or 1.1 (<=1.1.3, published CenterPoint/CBMOT numbers)")
       ->capture_default_str();
-  cmd->add_flag("--per-scene", args->per_scene, "Also write metrics_per_scene.json (the metrics of each scene)");
+  cmd->add_flag("--per-scene", args->per_scene,
+                "Also write metrics_per_scene.json (the metrics of each scene)");
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")->capture_default_str();
   cmd->callback([args] { run_eval(*args); });
 }

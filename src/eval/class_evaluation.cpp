@@ -47,8 +47,8 @@ struct IdHistory {
 
 }  // namespace
 
-ClassEvaluation::ClassEvaluation(const std::vector<SceneTracks>& scenes, ObjectClass cls, const EvalConfig& cfg,
-                                 MotmetricsCompat compat)
+ClassEvaluation::ClassEvaluation(const std::vector<SceneTracks>& scenes, ObjectClass cls,
+                                 const EvalConfig& cfg, MotmetricsCompat compat)
     : cfg_(&cfg), compat_(compat) {
   scenes_.reserve(scenes.size());
   for (const auto& s : scenes) {
@@ -124,9 +124,12 @@ ThresholdMetrics ClassEvaluation::run(std::optional<double> threshold, std::vect
       acc.update(fr.gt_ids, hids, dist, ev);
       for (std::size_t i = 0; i < n; ++i) {
         const bool hit = ev.gt[i] != GtEvent::miss;
-        if (ev.gt[i] == GtEvent::match) ++tp;
-        else if (ev.gt[i] == GtEvent::switch_) ++ids;
-        else ++fn;
+        if (ev.gt[i] == GtEvent::match)
+          ++tp;
+        else if (ev.gt[i] == GtEvent::switch_)
+          ++ids;
+        else
+          ++fn;
         hist[fr.gt_ids[i]].add(frame_id, hit);
       }
       for (std::size_t j = 0; j < m; ++j) fp += ev.hyp_event[j] == 0 ? 1 : 0;
@@ -137,7 +140,8 @@ ThresholdMetrics ClassEvaluation::run(std::optional<double> threshold, std::vect
         for (std::size_t j = 0; j < m; ++j)
           if (ev.hyp_event[j] == 1) match_ids.push_back(hids[j]);
         for (std::size_t j = 0; j < m; ++j) {
-          if (std::find(match_ids.begin(), match_ids.end(), hids[j]) != match_ids.end()) tp_scores->push_back(hs[j]);
+          if (std::find(match_ids.begin(), match_ids.end(), hids[j]) != match_ids.end())
+            tp_scores->push_back(hs[j]);
         }
       }
       ++frame_id;
@@ -176,10 +180,12 @@ ThresholdMetrics ClassEvaluation::run(std::optional<double> threshold, std::vect
     const double recall = static_cast<double>(tp) / gtd;
     const double nominator = static_cast<double>(fn + ids + fp) - (1 - recall) * gtd;
     const double denominator = recall * gtd;
-    r[metric_index(Metric::motar)] = denominator == 0 ? kNaN : std::max(0.0, 1 - 1.0 * nominator / denominator);
+    r[metric_index(Metric::motar)] =
+        denominator == 0 ? kNaN : std::max(0.0, 1 - 1.0 * nominator / denominator);
   }
   r[metric_index(Metric::mota)] = std::max(0.0, 1. - static_cast<double>(fn + ids + fp) / gtd);
-  r[metric_index(Metric::motp)] = detections == 0 ? kNaN : numpy::sum(d_column) / static_cast<double>(detections);
+  r[metric_index(Metric::motp)] =
+      detections == 0 ? kNaN : numpy::sum(d_column) / static_cast<double>(detections);
   r[metric_index(Metric::faf)] = static_cast<double>(fp) / static_cast<double>(num_frames) * 100;
   r[metric_index(Metric::tid)] = matched_tracks == 0 ? kNaN : tid_sum / static_cast<double>(matched_tracks);
   r[metric_index(Metric::lgd)] = matched_tracks == 0 ? kNaN : lgd_sum / static_cast<double>(matched_tracks);
@@ -205,7 +211,8 @@ void ClassEvaluation::compute_thresholds() {
   const std::size_t n = scores.size();
   if (n > gt_box_count_) throw Error("tracking evaluation: more matched predictions than GT boxes");
   std::vector<double> rec(n);
-  for (std::size_t k = 0; k < n; ++k) rec[k] = static_cast<double>(k + 1) / static_cast<double>(gt_box_count_);
+  for (std::size_t k = 0; k < n; ++k)
+    rec[k] = static_cast<double>(k + 1) / static_cast<double>(gt_box_count_);
   const double max_recall = rec.back();
   std::vector<double> grid = numpy::linspace(cfg_->min_recall, 1.0, nt);
   for (double& x : grid) x = numpy::round(x, 12);
@@ -240,7 +247,8 @@ ClassMetricData ClassEvaluation::assemble(const std::vector<ThresholdMetrics>& r
   if (md.confidence.empty()) md.confidence.assign(nt, kNaN);
   if (md.recall_hypo.empty()) md.recall_hypo.assign(nt, kNaN);
   const std::vector<double> distinct = distinct_thresholds();
-  if (distinct.size() != runs.size()) throw Error("tracking evaluation: one run per distinct threshold expected");
+  if (distinct.size() != runs.size())
+    throw Error("tracking evaluation: one run per distinct threshold expected");
   for (std::size_t k = 0; k < kNumMetrics; ++k) {
     const auto metric = static_cast<Metric>(k);
     if (metric == Metric::amota || metric == Metric::amotp) continue;
@@ -250,10 +258,15 @@ ClassMetricData ClassEvaluation::assemble(const std::vector<ThresholdMetrics>& r
     } else if (runs.empty()) {
       double worst = cfg_->metric_worst[k];
       if (worst == -1) {
-        if (metric == Metric::ml) worst = static_cast<double>(gt_track_count_);
-        else if (metric == Metric::gt || metric == Metric::fn) worst = static_cast<double>(gt_box_count_);
-        else if (metric == Metric::fp || metric == Metric::ids || metric == Metric::frag) worst = kNaN;
-        else throw ConfigError("metric_worst." + std::string(metric_name(metric)) + " = -1 has no special meaning");
+        if (metric == Metric::ml)
+          worst = static_cast<double>(gt_track_count_);
+        else if (metric == Metric::gt || metric == Metric::fn)
+          worst = static_cast<double>(gt_box_count_);
+        else if (metric == Metric::fp || metric == Metric::ids || metric == Metric::frag)
+          worst = kNaN;
+        else
+          throw ConfigError("metric_worst." + std::string(metric_name(metric)) +
+                            " = -1 has no special meaning");
       }
       values.assign(nt, worst);
     } else {

@@ -77,8 +77,8 @@ constexpr const char* kTrackingNips2019 = R"json(
 )json";
 
 constexpr std::array<std::string_view, 10> kKeys = {
-    "tracking_names", "pretty_tracking_names", "tracking_colors", "class_range",    "dist_fcn",
-    "dist_th_tp",     "min_recall",            "max_boxes_per_sample", "metric_worst", "num_thresholds"};
+    "tracking_names", "pretty_tracking_names", "tracking_colors", "class_range",   "dist_fcn", "dist_th_tp",
+    "min_recall",     "max_boxes_per_sample",  "metric_worst",    "num_thresholds"};
 
 [[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what) {
   throw ConfigError(source + ": " + key + ": " + what);
@@ -122,7 +122,8 @@ EvalConfig eval_config_from_json(const nlohmann::ordered_json& j, const std::str
   for (const auto& n : names) {
     if (!n.is_string()) fail(source, "tracking_names", "entries must be strings");
     const auto c = parse_class(n.get<std::string>());
-    if (!c || !is_tracking_class(*c)) fail(source, "tracking_names", "'" + n.get<std::string>() + "' is not a tracking class");
+    if (!c || !is_tracking_class(*c))
+      fail(source, "tracking_names", "'" + n.get<std::string>() + "' is not a tracking class");
     name_set.insert(n.get<std::string>());
   }
   if (name_set.size() != kNumTrackingClasses || names.size() != kNumTrackingClasses) {
@@ -145,7 +146,8 @@ EvalConfig eval_config_from_json(const nlohmann::ordered_json& j, const std::str
   }
   cfg.max_boxes_per_sample = mb.get<std::size_t>();
   const auto& nt = j.at("num_thresholds");
-  if (!nt.is_number_integer() || nt.get<long long>() < 2) fail(source, "num_thresholds", "must be an integer >= 2");
+  if (!nt.is_number_integer() || nt.get<long long>() < 2)
+    fail(source, "num_thresholds", "must be an integer >= 2");
   cfg.num_thresholds = nt.get<std::size_t>();
 
   const auto& worst = j.at("metric_worst");
@@ -153,7 +155,8 @@ EvalConfig eval_config_from_json(const nlohmann::ordered_json& j, const std::str
   for (const auto& [name, value] : worst.items()) {
     const auto it = std::find(kMetricNames.begin(), kMetricNames.end(), name);
     if (it == kMetricNames.end()) fail(source, "metric_worst." + name, "unknown metric");
-    cfg.metric_worst[static_cast<std::size_t>(it - kMetricNames.begin())] = number(value, source, "metric_worst." + name);
+    cfg.metric_worst[static_cast<std::size_t>(it - kMetricNames.begin())] =
+        number(value, source, "metric_worst." + name);
   }
   for (const auto name : kMetricNames) {
     if (!worst.contains(std::string(name))) fail(source, "metric_worst." + std::string(name), "missing key");

@@ -19,10 +19,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // MOT_METRIC_MAP order of the label metrics taken at the best threshold.
-constexpr std::array<Metric, 15> kLabelMetrics = {Metric::gt,  Metric::tp, Metric::motar, Metric::mota,
-                                                  Metric::motp, Metric::faf, Metric::mt,  Metric::ml,
-                                                  Metric::fp,  Metric::fn, Metric::ids,   Metric::frag,
-                                                  Metric::recall, Metric::tid, Metric::lgd};
+constexpr std::array<Metric, 15> kLabelMetrics = {
+    Metric::gt, Metric::tp, Metric::motar, Metric::mota, Metric::motp,   Metric::faf, Metric::mt, Metric::ml,
+    Metric::fp, Metric::fn, Metric::ids,   Metric::frag, Metric::recall, Metric::tid, Metric::lgd};
 
 }  // namespace
 
@@ -70,7 +69,8 @@ EvalResult evaluate_tracks(const std::vector<SceneTracks>& scenes, const EvalCon
       }
     }
     // AMOTA / AMOTP: means over all entries, unachieved ones at their worst value.
-    const std::pair<Metric, Metric> averaged[] = {{Metric::amota, Metric::motar}, {Metric::amotp, Metric::motp}};
+    const std::pair<Metric, Metric> averaged[] = {{Metric::amota, Metric::motar},
+                                                  {Metric::amotp, Metric::motp}};
     for (const auto& [avg, per] : averaged) {
       std::vector<double> values = md[per];
       bool all_nan = true;

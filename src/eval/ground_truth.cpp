@@ -9,7 +9,8 @@ void GroundTruth::build_index() {
   for (std::size_t s = 0; s < scenes.size(); ++s) {
     for (std::size_t k = 0; k < scenes[s].samples.size(); ++k) {
       const auto& token = scenes[s].samples[k].token;
-      if (!index_.emplace(token, SampleRef{static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(k)}).second) {
+      if (!index_.emplace(token, SampleRef{static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(k)})
+               .second) {
         throw InputError("sample.json", "sample " + token, "sample appears in more than one scene chain");
       }
     }

@@ -75,7 +75,8 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
   // Every table must exist before we spend time streaming the big ones.
   for (const char* name : {"scene", "sample", "sample_annotation", "instance", "category", "sample_data",
                            "calibrated_sensor", "sensor", "ego_pose"}) {
-    if (!std::filesystem::is_regular_file(table(name))) throw InputError(table(name).string(), "", "missing table");
+    if (!std::filesystem::is_regular_file(table(name)))
+      throw InputError(table(name).string(), "", "missing table");
   }
 
   // scene: the split's scenes, in split order.
@@ -96,14 +97,18 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
   std::size_t missing_scenes = 0;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     if (scenes[i]) continue;
-    if (!req.scenes.empty()) throw InputError(table("scene").string(), "scene " + scene_names[i], "no such scene");
+    if (!req.scenes.empty())
+      throw InputError(table("scene").string(), "scene " + scene_names[i], "no such scene");
     ++missing_scenes;
   }
   if (missing_scenes == scenes.size()) {
-    throw InputError(table("scene").string(), "", "none of the " + std::to_string(scenes.size()) + " scenes of split '" +
-                                                      gt.split + "' is in the database");
+    throw InputError(table("scene").string(), "",
+                     "none of the " + std::to_string(scenes.size()) + " scenes of split '" + gt.split +
+                         "' is in the database");
   }
-  if (missing_scenes) spdlog::warn("{} of {} scenes of split '{}' are not in the database", missing_scenes, scenes.size(), gt.split);
+  if (missing_scenes)
+    spdlog::warn("{} of {} scenes of split '{}' are not in the database", missing_scenes, scenes.size(),
+                 gt.split);
   std::unordered_map<std::string, std::size_t> scene_by_token;
   for (std::size_t i = 0; i < scenes.size(); ++i)
     if (scenes[i]) scene_by_token.emplace(scenes[i]->token, i);
@@ -119,7 +124,8 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
     s.next = std::string(r.string("next"));
     s.index = i;
     const std::string token(r.string("token"));
-    if (!samples.emplace(token, std::move(s)).second) throw InputError(table("sample").string(), "record " + std::to_string(i), "duplicate token " + token);
+    if (!samples.emplace(token, std::move(s)).second)
+      throw InputError(table("sample").string(), "record " + std::to_string(i), "duplicate token " + token);
   });
 
   // Sample chains, first_sample_token along `next` to last_sample_token.
@@ -136,7 +142,8 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
         throw InputError(table("sample").string(), "scene " + sr.name,
                          "sample chain broken at token '" + cur + "' before reaching last_sample_token");
       }
-      if (scene.samples.size() > samples.size()) throw InputError(table("sample").string(), "scene " + sr.name, "sample chain loops");
+      if (scene.samples.size() > samples.size())
+        throw InputError(table("sample").string(), "scene " + sr.name, "sample chain loops");
       GtSample s;
       s.token = cur;
       s.timestamp = it->second.timestamp;
@@ -184,10 +191,12 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
     for (auto& s : scene.samples) {
       const auto it = pose_of_sample.find(s.token);
       if (it == pose_of_sample.end()) {
-        throw InputError(table("sample_data").string(), "sample " + s.token, "no LIDAR_TOP key frame for this sample");
+        throw InputError(table("sample_data").string(), "sample " + s.token,
+                         "no LIDAR_TOP key frame for this sample");
       }
       if (!found_poses.count(it->second)) {
-        throw InputError(table("ego_pose").string(), "token " + it->second, "ego pose of sample " + s.token + " is missing");
+        throw InputError(table("ego_pose").string(), "token " + it->second,
+                         "ego pose of sample " + s.token + " is missing");
       }
       s.ego_translation = poses.at(it->second);
     }
@@ -221,30 +230,32 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
   });
 
   // sample_annotation: GT boxes and racks of the split's samples, in table order.
-  const std::size_t annotations = for_each_record(table("sample_annotation"), [&](RecordReader& r, std::size_t) {
-    const std::string sample_token(r.string("sample_token"));
-    const auto ref = gt.find(sample_token);
-    if (!ref) return;
-    const std::string instance(r.string("instance_token"));
-    const auto it = instances.find(instance);
-    if (it == instances.end()) r.fail("instance_token", "unknown instance " + instance);
-    if (it->second.kind == Kind::ignored) return;
-    GtSample& s = gt.scenes[ref->scene].samples[ref->sample];
-    if (it->second.kind == Kind::rack) {
-      s.racks.push_back({r.numbers<3>("translation"), r.numbers<3>("size"), r.numbers<4>("rotation")});
-      return;
-    }
-    GtBox b;
-    b.translation = r.numbers<3>("translation");
-    b.size = r.numbers<3>("size");
-    b.rotation = r.numbers<4>("rotation");
-    b.num_pts = static_cast<int>(r.integer("num_lidar_pts") + r.integer("num_radar_pts"));
-    b.name = it->second.cls;
-    b.instance_token = instance;
-    s.boxes.push_back(std::move(b));
-  });
+  const std::size_t annotations =
+      for_each_record(table("sample_annotation"), [&](RecordReader& r, std::size_t) {
+        const std::string sample_token(r.string("sample_token"));
+        const auto ref = gt.find(sample_token);
+        if (!ref) return;
+        const std::string instance(r.string("instance_token"));
+        const auto it = instances.find(instance);
+        if (it == instances.end()) r.fail("instance_token", "unknown instance " + instance);
+        if (it->second.kind == Kind::ignored) return;
+        GtSample& s = gt.scenes[ref->scene].samples[ref->sample];
+        if (it->second.kind == Kind::rack) {
+          s.racks.push_back({r.numbers<3>("translation"), r.numbers<3>("size"), r.numbers<4>("rotation")});
+          return;
+        }
+        GtBox b;
+        b.translation = r.numbers<3>("translation");
+        b.size = r.numbers<3>("size");
+        b.rotation = r.numbers<4>("rotation");
+        b.num_pts = static_cast<int>(r.integer("num_lidar_pts") + r.integer("num_radar_pts"));
+        b.name = it->second.cls;
+        b.instance_token = instance;
+        s.boxes.push_back(std::move(b));
+      });
   if (req.split == "test" && req.scenes.empty() && annotations == 0) {
-    throw InputError(table("sample_annotation").string(), "", "the test split has no annotations to evaluate against");
+    throw InputError(table("sample_annotation").string(), "",
+                     "the test split has no annotations to evaluate against");
   }
   return gt;
 }

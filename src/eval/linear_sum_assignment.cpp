@@ -8,7 +8,7 @@
 namespace scoretrack::eval {
 
 const std::vector<std::pair<int, int>>& LinearSumAssignment::solve(const std::vector<double>& cost_in, int nr,
-                                                                    int nc) {
+                                                                   int nc) {
   result_.clear();
   if (nr == 0 || nc == 0) return result_;
   // Tall matrices are transposed, as scipy does.
@@ -17,7 +17,8 @@ const std::vector<std::pair<int, int>>& LinearSumAssignment::solve(const std::ve
   if (transpose) {
     transposed_.resize(static_cast<std::size_t>(nr) * nc);
     for (int i = 0; i < nr; ++i)
-      for (int j = 0; j < nc; ++j) transposed_[static_cast<std::size_t>(j) * nr + i] = cost_in[static_cast<std::size_t>(i) * nc + j];
+      for (int j = 0; j < nc; ++j)
+        transposed_[static_cast<std::size_t>(j) * nr + i] = cost_in[static_cast<std::size_t>(i) * nc + j];
     std::swap(nr, nc);
     cost = transposed_.data();
   }

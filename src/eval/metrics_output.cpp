@@ -10,9 +10,9 @@ namespace scoretrack::eval {
 namespace {
 
 // TrackingMetricData.serialize: confidence, recall_hypo, then the per-threshold metrics.
-constexpr std::array<Metric, 15> kDetailMetrics = {Metric::recall, Metric::motar, Metric::gt,  Metric::mota,
-                                                   Metric::motp,   Metric::mt,    Metric::ml,  Metric::faf,
-                                                   Metric::tp,     Metric::fp,    Metric::fn,  Metric::ids,
+constexpr std::array<Metric, 15> kDetailMetrics = {Metric::recall, Metric::motar, Metric::gt, Metric::mota,
+                                                   Metric::motp,   Metric::mt,    Metric::ml, Metric::faf,
+                                                   Metric::tp,     Metric::fp,    Metric::fn, Metric::ids,
                                                    Metric::frag,   Metric::tid,   Metric::lgd};
 
 void append_key(std::string& out, std::string_view key, int level, bool first) {
@@ -67,11 +67,16 @@ std::string format_value(Metric m, double v) {
     return buf;
   }
   switch (m) {
-    case Metric::amota: case Metric::amotp: case Metric::motar: case Metric::recall:
-    case Metric::mota: case Metric::motp:
+    case Metric::amota:
+    case Metric::amotp:
+    case Metric::motar:
+    case Metric::recall:
+    case Metric::mota:
+    case Metric::motp:
       std::snprintf(buf, sizeof buf, "%.3f", v);
       break;
-    case Metric::tid: case Metric::lgd:
+    case Metric::tid:
+    case Metric::lgd:
       std::snprintf(buf, sizeof buf, "%.2f", v);
       break;
     case Metric::faf:

@@ -32,7 +32,9 @@ double pairwise(const double* a, std::size_t n) {
 
 }  // namespace
 
-double sum(std::span<const double> a) { return 0.0 + pairwise(a.data(), a.size()); }
+double sum(std::span<const double> a) {
+  return 0.0 + pairwise(a.data(), a.size());
+}
 
 double mean(std::span<const double> a) {
   if (a.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -84,7 +86,10 @@ double interp(double x, std::span<const double> xp, std::span<const double> fp, 
   std::size_t lo = 0, hi = n - 1;
   while (hi - lo > 1) {
     const std::size_t mid = lo + (hi - lo) / 2;
-    if (xp[mid] <= x) lo = mid; else hi = mid;
+    if (xp[mid] <= x)
+      lo = mid;
+    else
+      hi = mid;
   }
   const std::size_t j = lo;
   if (xp[j] == x) return fp[j];

@@ -61,13 +61,27 @@ void append_json_string(std::string& out, std::string_view s) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     const auto c = static_cast<unsigned char>(s[i]);
     switch (c) {
-      case '"': out.append("\\\""); break;
-      case '\\': out.append("\\\\"); break;
-      case '\n': out.append("\\n"); break;
-      case '\r': out.append("\\r"); break;
-      case '\t': out.append("\\t"); break;
-      case '\b': out.append("\\b"); break;
-      case '\f': out.append("\\f"); break;
+      case '"':
+        out.append("\\\"");
+        break;
+      case '\\':
+        out.append("\\\\");
+        break;
+      case '\n':
+        out.append("\\n");
+        break;
+      case '\r':
+        out.append("\\r");
+        break;
+      case '\t':
+        out.append("\\t");
+        break;
+      case '\b':
+        out.append("\\b");
+        break;
+      case '\f':
+        out.append("\\f");
+        break;
       default: {
         if (c >= 0x20 && c < 0x80) {
           out.push_back(static_cast<char>(c));
@@ -75,10 +89,18 @@ void append_json_string(std::string& out, std::string_view s) {
         }
         unsigned cp = c;
         int extra = 0;
-        if (c >= 0xF0) { cp = c & 0x07; extra = 3; }
-        else if (c >= 0xE0) { cp = c & 0x0F; extra = 2; }
-        else if (c >= 0xC0) { cp = c & 0x1F; extra = 1; }
-        for (int k = 0; k < extra && i + 1 < s.size(); ++k) cp = (cp << 6) | (static_cast<unsigned char>(s[++i]) & 0x3F);
+        if (c >= 0xF0) {
+          cp = c & 0x07;
+          extra = 3;
+        } else if (c >= 0xE0) {
+          cp = c & 0x0F;
+          extra = 2;
+        } else if (c >= 0xC0) {
+          cp = c & 0x1F;
+          extra = 1;
+        }
+        for (int k = 0; k < extra && i + 1 < s.size(); ++k)
+          cp = (cp << 6) | (static_cast<unsigned char>(s[++i]) & 0x3F);
         char buf[16];
         if (cp >= 0x10000) {
           cp -= 0x10000;
@@ -132,13 +154,27 @@ void append_python_json(std::string& out, const nlohmann::ordered_json& j, int l
       out.push_back(']');
       return;
     }
-    case T::string: append_json_string(out, j.get_ref<const std::string&>()); return;
-    case T::boolean: out.append(j.get<bool>() ? "true" : "false"); return;
-    case T::null: out.append("null"); return;
-    case T::number_integer: out.append(std::to_string(j.get<std::int64_t>())); return;
-    case T::number_unsigned: out.append(std::to_string(j.get<std::uint64_t>())); return;
-    case T::number_float: out.append(python_float(j.get<double>())); return;
-    default: out.append("null"); return;
+    case T::string:
+      append_json_string(out, j.get_ref<const std::string&>());
+      return;
+    case T::boolean:
+      out.append(j.get<bool>() ? "true" : "false");
+      return;
+    case T::null:
+      out.append("null");
+      return;
+    case T::number_integer:
+      out.append(std::to_string(j.get<std::int64_t>()));
+      return;
+    case T::number_unsigned:
+      out.append(std::to_string(j.get<std::uint64_t>()));
+      return;
+    case T::number_float:
+      out.append(python_float(j.get<double>()));
+      return;
+    default:
+      out.append("null");
+      return;
   }
 }
 

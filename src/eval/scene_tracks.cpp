@@ -5,8 +5,8 @@
 #include <string_view>
 #include <unordered_map>
 
-#include "scoretrack/core/error.hpp"
 #include "parallel_for.hpp"
+#include "scoretrack/core/error.hpp"
 #include "scoretrack/eval/numpy_compat.hpp"
 
 namespace scoretrack::eval {
@@ -46,8 +46,12 @@ Vec3 corner(const Rotation& r, const Vec3& c, double lx, double ly, double lz) {
   return out;
 }
 
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+Vec3 sub(const Vec3& a, const Vec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 
 // Interns strings to dense ids in order of first appearance.
 class Interner {
@@ -168,7 +172,8 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
     const GtSample& s = scene.samples[f];
     st.timestamps[f] = s.timestamp;
     if (f > 0 && !(s.timestamp > st.timestamps[f - 1])) {
-      throw InputError("sample.json", "sample " + s.token, "timestamps do not increase along the scene's chain");
+      throw InputError("sample.json", "sample " + s.token,
+                       "timestamps do not increase along the scene's chain");
     }
     for (const GtBox& b : s.boxes) {
       ++gc.total;
@@ -223,7 +228,8 @@ std::vector<SceneTracks> build_scene_tracks(const GroundTruth& gt, const Trackin
   const std::size_t n = gt.scenes.size();
   std::vector<SceneTracks> out(n);
   std::vector<FilterCounts> gcs(n), pcs(n);
-  parallel_for(n, threads, [&](std::size_t i) { out[i] = build_one_scene(gt.scenes[i], results, cfg, gcs[i], pcs[i]); });
+  parallel_for(n, threads,
+               [&](std::size_t i) { out[i] = build_one_scene(gt.scenes[i], results, cfg, gcs[i], pcs[i]); });
   FilterCounts gc, pc;
   for (std::size_t i = 0; i < n; ++i) {
     add_counts(gc, gcs[i]);

@@ -13,7 +13,9 @@ struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
 };
 
-bool is_space(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\n' || c == '\r' || c == '\t';
+}
 
 }  // namespace
 
@@ -22,7 +24,8 @@ TableStream::TableStream(std::filesystem::path path, std::size_t batch_bytes)
   if (!std::filesystem::is_regular_file(path_)) throw InputError(path_.string(), "", "missing table");
 }
 
-void TableStream::parse_batch(const char* data, std::size_t size, std::size_t first_index, const RecordFn& fn) {
+void TableStream::parse_batch(const char* data, std::size_t size, std::size_t first_index,
+                              const RecordFn& fn) {
   padded_.clear();
   padded_.reserve(size + 2 + simdjson::SIMDJSON_PADDING);
   padded_.push_back('[');
@@ -43,7 +46,8 @@ void TableStream::parse_batch(const char* data, std::size_t size, std::size_t fi
   for (auto item : arr) {
     simdjson::ondemand::object obj;
     if (auto err = item.get_object().get(obj)) {
-      throw InputError(path_.string(), where(), std::string("a record must be an object: ") + simdjson::error_message(err));
+      throw InputError(path_.string(), where(),
+                       std::string("a record must be an object: ") + simdjson::error_message(err));
     }
     fn(obj, index);
     ++index;
@@ -54,9 +58,9 @@ std::size_t TableStream::for_each(const RecordFn& fn) {
   std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path_.c_str(), "rb"));
   if (!file) throw InputError(path_.string(), "", "cannot open table");
   const std::size_t chunk = std::max<std::size_t>(batch_bytes_, 1 << 16);
-  std::string buf;          // unconsumed bytes; buf[0] is at file offset `base`
+  std::string buf;  // unconsumed bytes; buf[0] is at file offset `base`
   std::uint64_t base = 0;
-  std::size_t pos = 0;      // scan position in buf
+  std::size_t pos = 0;                                         // scan position in buf
   std::size_t batch_start = std::string::npos, batch_end = 0;  // complete records [start, end)
   std::size_t batch_records = 0, records = 0;
   enum class State { before_array, between, in_record, done } state = State::before_array;
@@ -95,9 +99,11 @@ std::size_t TableStream::for_each(const RecordFn& fn) {
     const char c = buf[pos];
     switch (state) {
       case State::before_array:
-        if (c == '[') state = State::between;
+        if (c == '[')
+          state = State::between;
         else if (!is_space(c)) {
-          throw InputError(path_.string(), "byte " + std::to_string(base + pos), "a table must be a JSON array");
+          throw InputError(path_.string(), "byte " + std::to_string(base + pos),
+                           "a table must be a JSON array");
         }
         ++pos;
         break;
@@ -117,9 +123,12 @@ std::size_t TableStream::for_each(const RecordFn& fn) {
         break;
       case State::in_record:
         if (in_string) {
-          if (escaped) escaped = false;
-          else if (c == '\\') escaped = true;
-          else if (c == '"') in_string = false;
+          if (escaped)
+            escaped = false;
+          else if (c == '\\')
+            escaped = true;
+          else if (c == '"')
+            in_string = false;
         } else if (c == '"') {
           in_string = true;
         } else if (c == '{' || c == '[') {
@@ -140,15 +149,17 @@ std::size_t TableStream::for_each(const RecordFn& fn) {
     }
   }
   if (state != State::done) {
-    throw InputError(path_.string(), "byte " + std::to_string(base + pos),
-                     state == State::before_array ? "empty table file" : "truncated table (unterminated array)");
+    throw InputError(
+        path_.string(), "byte " + std::to_string(base + pos),
+        state == State::before_array ? "empty table file" : "truncated table (unterminated array)");
   }
   flush();
   return records;
 }
 
 void RecordReader::fail(std::string_view key, std::string_view what) const {
-  throw InputError(table_.string(), "record " + std::to_string(index_), "field '" + std::string(key) + "': " + std::string(what));
+  throw InputError(table_.string(), "record " + std::to_string(index_),
+                   "field '" + std::string(key) + "': " + std::string(what));
 }
 
 std::string_view RecordReader::string(std::string_view key) {

@@ -18,7 +18,8 @@ bool all_finite(const std::array<double, N>& a) {
 void check_box(const TrackBox& b, const std::string& source, const std::string& token, std::size_t index) {
   const auto place = [&] { return "sample " + token + ", box " + std::to_string(index); };
   if (!is_tracking_class(b.name)) {
-    throw InputError(source, place(), "tracking_name '" + std::string(class_name(b.name)) + "' is not a tracking class");
+    throw InputError(source, place(),
+                     "tracking_name '" + std::string(class_name(b.name)) + "' is not a tracking class");
   }
   if (!all_finite(b.translation)) throw InputError(source, place(), "translation must be 3 finite numbers");
   if (!all_finite(b.size)) throw InputError(source, place(), "size must be 3 finite numbers");
@@ -39,8 +40,8 @@ void validate_tracking_results(const TrackingResults& results, const GroundTruth
     if (!in_split) continue;  // custom splits: samples outside the split are not read
     if (boxes.size() > cfg.max_boxes_per_sample) {
       throw InputError(source, "sample " + token,
-                       std::to_string(boxes.size()) + " boxes; at most " + std::to_string(cfg.max_boxes_per_sample) +
-                           " per sample are allowed");
+                       std::to_string(boxes.size()) + " boxes; at most " +
+                           std::to_string(cfg.max_boxes_per_sample) + " per sample are allowed");
     }
     for (std::size_t i = 0; i < boxes.size(); ++i) check_box(boxes[i], source, token, i);
     total += boxes.size();
@@ -48,8 +49,9 @@ void validate_tracking_results(const TrackingResults& results, const GroundTruth
   for (const auto& scene : gt.scenes) {
     for (const auto& s : scene.samples) {
       if (!results.samples.count(s.token)) {
-        throw InputError(source, "sample " + s.token,
-                         "sample of split '" + gt.split + "' (scene " + scene.name + ") is missing from the results");
+        throw InputError(
+            source, "sample " + s.token,
+            "sample of split '" + gt.split + "' (scene " + scene.name + ") is missing from the results");
       }
     }
   }

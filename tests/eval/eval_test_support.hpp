@@ -37,6 +37,8 @@ inline SceneTracks make_scene(int frames, const std::vector<Pt>& gt, const std::
   return s;
 }
 
-inline double car(const EvalResult& r, Metric m) { return r.label(m, ObjectClass::car); }
+inline double car(const EvalResult& r, Metric m) {
+  return r.label(m, ObjectClass::car);
+}
 
 }  // namespace scoretrack::eval::testing

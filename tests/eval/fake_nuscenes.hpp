@@ -17,7 +17,8 @@ class TempDir {
  public:
   TempDir() {
     std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() / ("scoretrack-eval-" + std::to_string(rd()) + std::to_string(rd()));
+    path_ = std::filesystem::temp_directory_path() /
+            ("scoretrack-eval-" + std::to_string(rd()) + std::to_string(rd()));
     std::filesystem::create_directories(path_);
   }
   ~TempDir() {
@@ -69,19 +70,26 @@ struct FakeDb {
   void write(const std::filesystem::path& version_dir) const {
     json scene = json::array(), sample = json::array(), sample_data = json::array(), ego_pose = json::array();
     json categories = json::array(), instance = json::array(), annotation = json::array();
-    const json sensor = json::array({{{"token", tok("senso", 1)}, {"channel", "LIDAR_TOP"}, {"modality", "lidar"}},
-                                     {{"token", tok("senso", 2)}, {"channel", "CAM_FRONT"}, {"modality", "camera"}}});
+    const json sensor =
+        json::array({{{"token", tok("senso", 1)}, {"channel", "LIDAR_TOP"}, {"modality", "lidar"}},
+                     {{"token", tok("senso", 2)}, {"channel", "CAM_FRONT"}, {"modality", "camera"}}});
     const json calibrated = json::array({{{"token", tok("calib", 1)}, {"sensor_token", tok("senso", 1)}},
                                          {{"token", tok("calib", 2)}, {"sensor_token", tok("senso", 2)}}});
     int sd = 0;
     for (std::size_t s = 0; s < scenes.size(); ++s) {
       const int n = scenes[s].frames;
-      scene.push_back({{"token", tok("scene", int(s))}, {"name", scenes[s].name}, {"log_token", tok("log", 0)},
-                       {"nbr_samples", n}, {"first_sample_token", sample_token(int(s), 0)},
-                       {"last_sample_token", sample_token(int(s), n - 1)}, {"description", ""}});
+      scene.push_back({{"token", tok("scene", int(s))},
+                       {"name", scenes[s].name},
+                       {"log_token", tok("log", 0)},
+                       {"nbr_samples", n},
+                       {"first_sample_token", sample_token(int(s), 0)},
+                       {"last_sample_token", sample_token(int(s), n - 1)},
+                       {"description", ""}});
       for (int f = 0; f < n; ++f) {
         const std::int64_t ts = 1'000'000 + 500'000LL * f + 100'000'000LL * std::int64_t(s);
-        sample.push_back({{"token", sample_token(int(s), f)}, {"timestamp", ts}, {"scene_token", tok("scene", int(s))},
+        sample.push_back({{"token", sample_token(int(s), f)},
+                          {"timestamp", ts},
+                          {"scene_token", tok("scene", int(s))},
                           {"prev", f ? sample_token(int(s), f - 1) : ""},
                           {"next", f + 1 < n ? sample_token(int(s), f + 1) : ""}});
         // A camera key frame too, and a non-key lidar sweep, which must both be ignored.
@@ -89,12 +97,21 @@ struct FakeDb {
           const bool lidar = k != 1;
           const bool key = k != 2;
           const auto pose = k == 0 ? scenes[s].ego[f] : std::array<double, 3>{9999, 9999, 0};
-          sample_data.push_back({{"token", tok("sdata", sd)}, {"sample_token", sample_token(int(s), f)},
+          sample_data.push_back({{"token", tok("sdata", sd)},
+                                 {"sample_token", sample_token(int(s), f)},
                                  {"ego_pose_token", tok("egopo", sd)},
                                  {"calibrated_sensor_token", lidar ? tok("calib", 1) : tok("calib", 2)},
-                                 {"timestamp", ts}, {"fileformat", "pcd"}, {"is_key_frame", key},
-                                 {"height", 0}, {"width", 0}, {"filename", "x"}, {"prev", ""}, {"next", ""}});
-          ego_pose.push_back({{"token", tok("egopo", sd)}, {"timestamp", ts}, {"rotation", {1, 0, 0, 0}},
+                                 {"timestamp", ts},
+                                 {"fileformat", "pcd"},
+                                 {"is_key_frame", key},
+                                 {"height", 0},
+                                 {"width", 0},
+                                 {"filename", "x"},
+                                 {"prev", ""},
+                                 {"next", ""}});
+          ego_pose.push_back({{"token", tok("egopo", sd)},
+                              {"timestamp", ts},
+                              {"rotation", {1, 0, 0, 0}},
                               {"translation", pose}});
           ++sd;
         }
@@ -106,15 +123,26 @@ struct FakeDb {
         cat_tokens[cat] = tok("categ", int(cat_tokens.size()));
         categories.push_back({{"token", cat_tokens[cat]}, {"name", cat}, {"description", ""}});
       }
-      instance.push_back({{"token", inst}, {"category_token", cat_tokens[cat]}, {"nbr_annotations", 0},
-                          {"first_annotation_token", ""}, {"last_annotation_token", ""}});
+      instance.push_back({{"token", inst},
+                          {"category_token", cat_tokens[cat]},
+                          {"nbr_annotations", 0},
+                          {"first_annotation_token", ""},
+                          {"last_annotation_token", ""}});
     }
     for (std::size_t a = 0; a < anns.size(); ++a) {
       const auto& an = anns[a];
-      annotation.push_back({{"token", tok("annot", int(a))}, {"sample_token", sample_token(ann_scene[a], an.frame)},
-                            {"instance_token", an.instance}, {"visibility_token", "4"}, {"attribute_tokens", json::array()},
-                            {"translation", an.translation}, {"size", an.size}, {"rotation", {1, 0, 0, 0}},
-                            {"prev", ""}, {"next", ""}, {"num_lidar_pts", an.lidar}, {"num_radar_pts", an.radar}});
+      annotation.push_back({{"token", tok("annot", int(a))},
+                            {"sample_token", sample_token(ann_scene[a], an.frame)},
+                            {"instance_token", an.instance},
+                            {"visibility_token", "4"},
+                            {"attribute_tokens", json::array()},
+                            {"translation", an.translation},
+                            {"size", an.size},
+                            {"rotation", {1, 0, 0, 0}},
+                            {"prev", ""},
+                            {"next", ""},
+                            {"num_lidar_pts", an.lidar},
+                            {"num_radar_pts", an.radar}});
     }
     write_json(version_dir / "scene.json", scene);
     write_json(version_dir / "sample.json", sample);
@@ -138,8 +166,9 @@ inline FakeDb synthetic_database() {
   db.splits["mysplit"] = {"scene-9001"};
   const std::string I1 = tok("insta", 1), I2 = tok("insta", 2), I3 = tok("insta", 3), R = tok("insta", 4),
                     I4 = tok("insta", 5), I5 = tok("insta", 6), I6 = tok("insta", 7);
-  db.instances = {{I1, "vehicle.car"},     {I2, "vehicle.car"},       {I3, "vehicle.bicycle"},
-                  {R, "static_object.bicycle_rack"}, {I4, "vehicle.bicycle"}, {I5, "human.pedestrian.child"},
+  db.instances = {{I1, "vehicle.car"},     {I2, "vehicle.car"},
+                  {I3, "vehicle.bicycle"}, {R, "static_object.bicycle_rack"},
+                  {I4, "vehicle.bicycle"}, {I5, "human.pedestrian.child"},
                   {I6, "animal"}};
   for (int k = 0; k < 6; ++k) {
     db.anns.push_back({I1, k, {110.0 + 5 * k, 203, 0.8}, {1.8, 4.5, 1.6}, k == 2 ? 0 : 10, 0});
@@ -156,12 +185,16 @@ inline FakeDb synthetic_database() {
 
 inline json track_box(const std::string& sample, std::array<double, 3> t, const std::string& id,
                       const std::string& name, double score) {
-  return {{"sample_token", sample}, {"translation", t}, {"size", {1, 1, 1}}, {"rotation", {1, 0, 0, 0}},
-          {"velocity", {0, 0}}, {"tracking_id", id}, {"tracking_name", name}, {"tracking_score", score}};
+  return {{"sample_token", sample}, {"translation", t},  {"size", {1, 1, 1}},     {"rotation", {1, 0, 0, 0}},
+          {"velocity", {0, 0}},     {"tracking_id", id}, {"tracking_name", name}, {"tracking_score", score}};
 }
 
 inline json meta() {
-  return {{"use_camera", false}, {"use_lidar", true}, {"use_radar", false}, {"use_map", false}, {"use_external", false}};
+  return {{"use_camera", false},
+          {"use_lidar", true},
+          {"use_radar", false},
+          {"use_map", false},
+          {"use_external", false}};
 }
 
 // The predictions of 15.6.

@@ -19,7 +19,8 @@ struct CliRun {
 
 CliRun run_cli(const std::string& args, const TempDir& dir) {
   const auto out = dir.path() / "stdout.txt", err = dir.path() / "stderr.txt";
-  const std::string cmd = std::string(SCORETRACK_BINARY) + " eval " + args + " > " + out.string() + " 2> " + err.string();
+  const std::string cmd =
+      std::string(SCORETRACK_BINARY) + " eval " + args + " > " + out.string() + " 2> " + err.string();
   const int rc = std::system(cmd.c_str());
   auto slurp = [](const std::filesystem::path& p) {
     std::ifstream in(p);
@@ -57,7 +58,10 @@ TEST(EvalCli, WritesTheDevkitFilesAndPrintsTheTable) {
   const auto r = run_cli(base_args(dir) + " --split mysplit --per-scene --threads 2", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string summary = slurp(dir.path() / "out" / "metrics_summary.json");
-  EXPECT_EQ(summary.rfind("{\n  \"label_metrics\": {\n    \"amota\": {\n      \"bicycle\": 1.0,\n      \"bus\": NaN,", 0), 0u)
+  EXPECT_EQ(
+      summary.rfind(
+          "{\n  \"label_metrics\": {\n    \"amota\": {\n      \"bicycle\": 1.0,\n      \"bus\": NaN,", 0),
+      0u)
       << summary.substr(0, 200);
   EXPECT_NE(summary.find("\n  \"amotp\": 0.3"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\n  \"tp\": 15.0,"), std::string::npos);
@@ -65,11 +69,14 @@ TEST(EvalCli, WritesTheDevkitFilesAndPrintsTheTable) {
   EXPECT_NE(summary.find("\"faf\": 500,"), std::string::npos);  // config values as written
   EXPECT_NE(summary.find("\"meta\": {\n    \"use_camera\": false,"), std::string::npos);
   const std::string details = slurp(dir.path() / "out" / "metrics_details.json");
-  EXPECT_EQ(details.rfind("{\n  \"bicycle\": {\n    \"confidence\": [\n      0.6,", 0), 0u) << details.substr(0, 100);
+  EXPECT_EQ(details.rfind("{\n  \"bicycle\": {\n    \"confidence\": [\n      0.6,", 0), 0u)
+      << details.substr(0, 100);
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "metrics_per_scene.json"));
   EXPECT_NE(r.out.find("Per-class results:"), std::string::npos);
-  EXPECT_NE(r.out.find("\nbicycle \t1.000\t0.100\t1.000\t1.000\t4\t1.000\t0.100\t1\t0\t0.0\t4\t0\t0\t0\t0\t0.00\t0.00\n"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find(
+          "\nbicycle \t1.000\t0.100\t1.000\t1.000\t4\t1.000\t0.100\t1\t0\t0.0\t4\t0\t0\t0\t0\t0.00\t0.00\n"),
+      std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("\nbus     \tnan\tnan"), std::string::npos);
   EXPECT_NE(r.out.find("AMOTA\t0.933\n"), std::string::npos);
@@ -91,7 +98,8 @@ TEST(EvalCli, SampleMissingFromResultsIsRejected) {
   auto sub = synthetic_submission(db);
   sub["results"].erase(db.sample_token(0, 3));
   write_json(dir.path() / "results.json", sub);
-  expect_failure_without_output(run_cli(base_args(dir) + " --split mini_val", dir), dir, db.sample_token(0, 3));
+  expect_failure_without_output(run_cli(base_args(dir) + " --split mini_val", dir), dir,
+                                db.sample_token(0, 3));
 }
 
 TEST(EvalCli, SampleOutsideTheSplitIsRejected) {
@@ -101,7 +109,8 @@ TEST(EvalCli, SampleOutsideTheSplitIsRejected) {
   auto sub = synthetic_submission(db);
   sub["results"]["not-a-sample-of-mini-val"] = json::array();
   write_json(dir.path() / "results.json", sub);
-  expect_failure_without_output(run_cli(base_args(dir) + " --split mini_val", dir), dir, "not-a-sample-of-mini-val");
+  expect_failure_without_output(run_cli(base_args(dir) + " --split mini_val", dir), dir,
+                                "not-a-sample-of-mini-val");
 }
 
 TEST(EvalCli, ExtraSamplesAreToleratedForCustomSplits) {
@@ -130,7 +139,8 @@ TEST(EvalCli, TooManyBoxesInASampleAreRejected) {
   db.write(dir.path() / "v1.0-mini");
   auto sub = synthetic_submission(db);
   for (int i = 0; i < 501; ++i) {
-    sub["results"][db.sample_token(0, 1)].push_back(track_box(db.sample_token(0, 1), {0, 0, 0}, "x" + std::to_string(i), "car", 0.5));
+    sub["results"][db.sample_token(0, 1)].push_back(
+        track_box(db.sample_token(0, 1), {0, 0, 0}, "x" + std::to_string(i), "car", 0.5));
   }
   write_json(dir.path() / "results.json", sub);
   expect_failure_without_output(run_cli(base_args(dir) + " --split mini_val", dir), dir, "500");
@@ -175,8 +185,8 @@ TEST(EvalCli, UnknownCompatModeIsRejected) {
   const FakeDb db = synthetic_database();
   db.write(dir.path() / "v1.0-mini");
   write_json(dir.path() / "results.json", synthetic_submission(db));
-  expect_failure_without_output(run_cli(base_args(dir) + " --split mysplit --motmetrics-compat 1.3", dir), dir,
-                                "motmetrics-compat");
+  expect_failure_without_output(run_cli(base_args(dir) + " --split mysplit --motmetrics-compat 1.3", dir),
+                                dir, "motmetrics-compat");
 }
 
 }  // namespace

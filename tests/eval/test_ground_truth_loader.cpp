@@ -13,7 +13,9 @@ namespace {
 
 using namespace testing;
 
-GtLoadRequest mini_request(const TempDir& dir) { return {dir.path(), "v1.0-mini", "mysplit", {}}; }
+GtLoadRequest mini_request(const TempDir& dir) {
+  return {dir.path(), "v1.0-mini", "mysplit", {}};
+}
 
 TEST(GroundTruthLoader, ReadsSamplesEgoPosesBoxesAndRacks) {
   TempDir dir;
@@ -138,7 +140,8 @@ TEST(GroundTruthLoader, SampleWithoutLidarKeyFrameIsAnError) {
   json sd = json::parse(in);
   json kept = json::array();
   for (const auto& r : sd)
-    if (!(r["sample_token"] == db.sample_token(0, 4) && r["calibrated_sensor_token"] == tok("calib", 1))) kept.push_back(r);
+    if (!(r["sample_token"] == db.sample_token(0, 4) && r["calibrated_sensor_token"] == tok("calib", 1)))
+      kept.push_back(r);
   write_json(vdir / "sample_data.json", kept);
   EXPECT_THROW(load_ground_truth(mini_request(dir)), InputError);
 }
@@ -170,7 +173,8 @@ TEST(GroundTruthLoader, ExplicitSceneListMustExist) {
 TEST(TableStream, StreamsRecordsAcrossSmallBatches) {
   TempDir dir;
   json arr = json::array();
-  for (int i = 0; i < 1000; ++i) arr.push_back({{"token", tok("x", i)}, {"text", "a \"quoted\" ] } { [ string"}, {"v", i}});
+  for (int i = 0; i < 1000; ++i)
+    arr.push_back({{"token", tok("x", i)}, {"text", "a \"quoted\" ] } { [ string"}, {"v", i}});
   write_json(dir.path() / "t.json", arr);
   TableStream ts(dir.path() / "t.json", 1000);  // far smaller than the file: many batches
   std::int64_t sum = 0;

@@ -27,8 +27,8 @@ struct Scenario {
     gt.build_index();
   }
   GtSample& sample(int f) { return gt.scenes[0].samples[f]; }
-  void add_gt(int f, double x, double y, const std::string& instance, ObjectClass c = ObjectClass::car, int pts = 5,
-              double z = 0.0) {
+  void add_gt(int f, double x, double y, const std::string& instance, ObjectClass c = ObjectClass::car,
+              int pts = 5, double z = 0.0) {
     GtBox b;
     b.translation = {x, y, z};
     b.size = {1, 1, 1};
@@ -37,8 +37,8 @@ struct Scenario {
     b.num_pts = pts;
     sample(f).boxes.push_back(b);
   }
-  void add_pred(int f, double x, double y, const std::string& id, double score, ObjectClass c = ObjectClass::car,
-                double z = 0.0, int num_pts = -1) {
+  void add_pred(int f, double x, double y, const std::string& id, double score,
+                ObjectClass c = ObjectClass::car, double z = 0.0, int num_pts = -1) {
     TrackBox b;
     b.translation = {x, y, z};
     b.size = {1, 1, 1};
@@ -59,7 +59,9 @@ struct Scenario {
   std::vector<SceneTracks> tracks() { return build_scene_tracks(gt, results, default_eval_config()); }
 };
 
-double car(const EvalResult& r, Metric m) { return r.label(m, ObjectClass::car); }
+double car(const EvalResult& r, Metric m) {
+  return r.label(m, ObjectClass::car);
+}
 
 TEST(PipelineScenarios, PerfectSubmissionScoresOne) {
   Scenario s(5);
@@ -113,9 +115,9 @@ TEST(PipelineScenarios, SkippedPredictionFramesAreInterpolatedWithTheTrackMean) 
 TEST(PipelineScenarios, BoxesAtOrBeyondTheClassRangeAreRemoved) {
   Scenario s(2);
   for (int f = 0; f < 2; ++f) {
-    s.add_gt(f, 30, 40, "at-range");     // exactly 50 m: removed (strict <)
+    s.add_gt(f, 30, 40, "at-range");  // exactly 50 m: removed (strict <)
     s.add_gt(f, 49.9, 0, "inside");
-    s.add_pred(f, 30, 40, "1", 0.9);     // removed as well: no FP
+    s.add_pred(f, 30, 40, "1", 0.9);  // removed as well: no FP
     s.add_pred(f, 49.9, 0, "2", 0.9);
     s.add_gt(f, 0, 40, "ped-at-range", ObjectClass::pedestrian);  // pedestrians: 40 m
   }
@@ -148,11 +150,11 @@ TEST(PipelineScenarios, BicyclesInsideARackAreRemovedOnBothSides) {
   for (int f = 0; f < 2; ++f) {
     // A rack rotated by 90 degrees about z: 3 m long along y, 2 m wide along x, 1.5 m high.
     s.sample(f).racks.push_back({{10, 10, 0.5}, {2, 3, 1.5}, {std::sqrt(0.5), 0, 0, std::sqrt(0.5)}});
-    s.add_gt(f, 10.9, 11.4, "in-rack", ObjectClass::bicycle, 5, 0.5);     // |dx| 0.9 < 1, |dy| 1.4 < 1.5
-    s.add_gt(f, 11.4, 10.0, "beside", ObjectClass::bicycle, 5, 0.5);      // |dx| 1.4 > 1: kept
-    s.add_gt(f, 10.0, 10.0, "car-in-rack", ObjectClass::car, 5, 0.5);     // only bicycles/motorcycles
-    s.add_pred(f, 10.2, 11.2, "1", 0.9, ObjectClass::bicycle, 0.5);       // removed: no FP
-    s.add_pred(f, 10.1, 10.1, "2", 0.9, ObjectClass::motorcycle, 1.4);    // above the rack: kept (FP)
+    s.add_gt(f, 10.9, 11.4, "in-rack", ObjectClass::bicycle, 5, 0.5);   // |dx| 0.9 < 1, |dy| 1.4 < 1.5
+    s.add_gt(f, 11.4, 10.0, "beside", ObjectClass::bicycle, 5, 0.5);    // |dx| 1.4 > 1: kept
+    s.add_gt(f, 10.0, 10.0, "car-in-rack", ObjectClass::car, 5, 0.5);   // only bicycles/motorcycles
+    s.add_pred(f, 10.2, 11.2, "1", 0.9, ObjectClass::bicycle, 0.5);     // removed: no FP
+    s.add_pred(f, 10.1, 10.1, "2", 0.9, ObjectClass::motorcycle, 1.4);  // above the rack: kept (FP)
     s.add_pred(f, 11.4, 10.0, "3", 0.8, ObjectClass::bicycle, 0.5);
     s.add_pred(f, 10.0, 10.0, "4", 0.8, ObjectClass::car, 0.5);
   }
@@ -162,8 +164,10 @@ TEST(PipelineScenarios, BicyclesInsideARackAreRemovedOnBothSides) {
   EXPECT_EQ(r.label(Metric::fp, ObjectClass::bicycle), 0);
   EXPECT_EQ(car(r, Metric::tp), 2);
   EXPECT_TRUE(std::isnan(r.label(Metric::gt, ObjectClass::motorcycle)));  // no motorcycle GT: NaN anyway
-  EXPECT_TRUE(point_in_box({10.9, 11.4, 0.5}, {10, 10, 0.5}, {2, 3, 1.5}, {std::sqrt(0.5), 0, 0, std::sqrt(0.5)}));
-  EXPECT_FALSE(point_in_box({10.1, 10.1, 1.4}, {10, 10, 0.5}, {2, 3, 1.5}, {std::sqrt(0.5), 0, 0, std::sqrt(0.5)}));
+  EXPECT_TRUE(
+      point_in_box({10.9, 11.4, 0.5}, {10, 10, 0.5}, {2, 3, 1.5}, {std::sqrt(0.5), 0, 0, std::sqrt(0.5)}));
+  EXPECT_FALSE(
+      point_in_box({10.1, 10.1, 1.4}, {10, 10, 0.5}, {2, 3, 1.5}, {std::sqrt(0.5), 0, 0, std::sqrt(0.5)}));
   EXPECT_TRUE(point_in_box({11, 10, 0.5}, {10, 10, 0.5}, {2, 2, 1.5}, {1, 0, 0, 0}));  // faces inclusive
 }
 
@@ -248,18 +252,20 @@ TEST(PipelineScenarios, ValidationRejectsBadSubmissions) {
   {
     Scenario s(1);
     s.add_pred(0, 0, 0, "1", 0.5, ObjectClass::barrier);
-    EXPECT_THROW(validate_tracking_results(s.results, s.gt, cfg, "r.json"), InputError);  // not a tracking class
+    EXPECT_THROW(validate_tracking_results(s.results, s.gt, cfg, "r.json"),
+                 InputError);  // not a tracking class
   }
 }
 
 TEST(PipelineScenarios, ResultsDoNotDependOnTheThreadCount) {
   Scenario s(6);
   for (int f = 0; f < 6; ++f) {
-    for (int k = 0; k < 5; ++k) s.add_gt(f, 8.0 * k + 0.3 * f, 2.0 * k, "g" + std::to_string(k), static_cast<ObjectClass>(k));
+    for (int k = 0; k < 5; ++k)
+      s.add_gt(f, 8.0 * k + 0.3 * f, 2.0 * k, "g" + std::to_string(k), static_cast<ObjectClass>(k));
     for (int k = 0; k < 5; ++k) {
       if ((f + k) % 4 == 0) continue;
-      s.add_pred(f, 8.0 * k + 0.3 * f + 0.1 * k, 2.0 * k, "t" + std::to_string(k + (f > 3 ? 10 : 0)), 0.1 * (k + 1),
-                 static_cast<ObjectClass>(k));
+      s.add_pred(f, 8.0 * k + 0.3 * f + 0.1 * k, 2.0 * k, "t" + std::to_string(k + (f > 3 ? 10 : 0)),
+                 0.1 * (k + 1), static_cast<ObjectClass>(k));
     }
   }
   const EvalConfig cfg = default_eval_config();

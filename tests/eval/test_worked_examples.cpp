@@ -51,8 +51,10 @@ SceneTracks complete_class_scene() {
     gt.push_back({t, double(t), 0, 0});
     gt.push_back({t, 0, 6, 1});
     if (t >= 2) gt.push_back({t, 10, 0, 2});
-    if (t <= 2) pred.push_back({t, t + 0.3, 0, 0, 0.9});
-    else pred.push_back({t, t - 0.2, 0, 3, 0.7});
+    if (t <= 2)
+      pred.push_back({t, t + 0.3, 0, 0, 0.9});
+    else
+      pred.push_back({t, t - 0.2, 0, 3, 0.7});
     pred.push_back({t, t == 2 ? 2.5 : 0.5, 6, 1, 0.6});
     if (t == 1 || t == 2) pred.push_back({t, 20, 20, 2, 0.8});
   }

@@ -12,22 +12,42 @@ namespace scoretrack::eval {
 
 // The 17 reported metrics, in the devkit's TRACKING_METRICS order (the key order of metrics_summary.json).
 enum class Metric : std::uint8_t {
-  amota, amotp, recall, motar, gt, mota, motp, mt, ml, faf, tp, fp, fn, ids, frag, tid, lgd,
+  amota,
+  amotp,
+  recall,
+  motar,
+  gt,
+  mota,
+  motp,
+  mt,
+  ml,
+  faf,
+  tp,
+  fp,
+  fn,
+  ids,
+  frag,
+  tid,
+  lgd,
 };
 inline constexpr std::size_t kNumMetrics = 17;
 inline constexpr std::array<std::string_view, kNumMetrics> kMetricNames = {
-    "amota", "amotp", "recall", "motar", "gt", "mota", "motp", "mt", "ml",
-    "faf",   "tp",    "fp",     "fn",    "ids", "frag", "tid", "lgd"};
-constexpr std::string_view metric_name(Metric m) { return kMetricNames[static_cast<std::size_t>(m)]; }
-constexpr std::size_t metric_index(Metric m) { return static_cast<std::size_t>(m); }
+    "amota", "amotp", "recall", "motar", "gt",  "mota", "motp", "mt", "ml",
+    "faf",   "tp",    "fp",     "fn",    "ids", "frag", "tid",  "lgd"};
+constexpr std::string_view metric_name(Metric m) {
+  return kMetricNames[static_cast<std::size_t>(m)];
+}
+constexpr std::size_t metric_index(Metric m) {
+  return static_cast<std::size_t>(m);
+}
 
 struct EvalConfig {
-  std::array<double, kNumTrackingClasses> class_range{};   // metres, by ObjectClass index
-  double dist_th_tp = 2.0;                                 // dist_fcn is always center_distance
+  std::array<double, kNumTrackingClasses> class_range{};  // metres, by ObjectClass index
+  double dist_th_tp = 2.0;                                // dist_fcn is always center_distance
   double min_recall = 0.1;
   std::size_t max_boxes_per_sample = 500;
   std::size_t num_thresholds = 40;
-  std::array<double, kNumMetrics> metric_worst{};          // by Metric index; -1 = "computed specially"
+  std::array<double, kNumMetrics> metric_worst{};  // by Metric index; -1 = "computed specially"
   // The config object as read, kept for the "cfg" entry of metrics_summary.json (values as written).
   nlohmann::ordered_json source;
 };

@@ -15,8 +15,8 @@ namespace scoretrack::eval {
 struct TrackPoint {
   double x = 0.0;
   double y = 0.0;
-  double score = -1.0;    // track-mean score (predictions), -1 for GT
-  std::uint32_t id = 0;   // tracking id interned per scene (GT: instance token; prediction: tracking_id)
+  double score = -1.0;   // track-mean score (predictions), -1 for GT
+  std::uint32_t id = 0;  // tracking id interned per scene (GT: instance token; prediction: tracking_id)
   ObjectClass name = ObjectClass::car;
 };
 
