@@ -2,10 +2,12 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/persist/ois_simulation.hpp"
 #include "scoretrack/sim/simulate.hpp"
 
 namespace scoretrack::app {
@@ -13,6 +15,7 @@ namespace scoretrack::app {
 void add_simulate_command(CLI::App& app) {
   auto options = std::make_shared<sim::SimulateOptions>();
   auto difficulty = std::make_shared<std::string>("nuscenes");
+  auto ois = std::make_shared<bool>(false);
   auto* cmd =
       app.add_subcommand("simulate", "Write a synthetic nuScenes database, detections and frames_meta.json");
   cmd->add_option("--out", options->out_dir,
@@ -32,7 +35,16 @@ void add_simulate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--samples-per-scene", options->samples_per_scene, "Key frames per scene")
       ->capture_default_str();
-  cmd->callback([options, difficulty] {
+  cmd->add_flag("--ois", *ois,
+                "Instead: write the Object Integrity Score experiment (OUT/ois_frames.json, "
+                "OUT/ois_ground_truth.json) for `persist`");
+  cmd->callback([options, difficulty, ois] {
+    if (*ois) {
+      std::filesystem::create_directories(options->out_dir);
+      persist::simulate_ois(options->out_dir, options->seed);
+      spdlog::info("simulate --ois: wrote {}", options->out_dir.string());
+      return;
+    }
     options->difficulty = *sim::parse_difficulty(*difficulty);
     const auto start = std::chrono::steady_clock::now();
     const auto s = sim::simulate(*options);

@@ -19,7 +19,8 @@ void DetectionFileWriter::add_sample(const std::string& sample_token, const std:
     j.raw("{\"sample_token\": ").string(sample_token);
     j.raw(", \"translation\": [").number(b.translation[0]).raw(", ").number(b.translation[1]).raw(", ");
     j.number(b.translation[2]);
-    j.raw("], \"size\": [").number(b.size[0]).raw(", ").number(b.size[1]).raw(", ").number(b.size[2]);
+    j.raw("], \"size\": [").number(static_cast<double>(b.size[0])).raw(", ");
+    j.number(static_cast<double>(b.size[1])).raw(", ").number(static_cast<double>(b.size[2]));
     // A quaternion about +z, as CenterPoint builds it from the yaw.
     j.raw("], \"rotation\": [")
         .number(pmath::cos(b.yaw / 2))

@@ -42,9 +42,10 @@ bool is_vehicle(ObjectClass c) {
          c == ObjectClass::trailer || c == ObjectClass::construction_vehicle;
 }
 
-Vec3 as_float32(const Vec3& v) {
-  return {static_cast<double>(static_cast<float>(v[0])), static_cast<double>(static_cast<float>(v[1])),
-          static_cast<double>(static_cast<float>(v[2]))};
+// Sizes are stored as float (CenterPoint's are float32). A double->float->double round trip in place was
+// not reliable: GCC 12 at -O2/-O3 dropped the rounding for some lanes, making build types disagree.
+void set_size(Detection& det, const Vec3& size) {
+  for (int j = 0; j < 3; ++j) det.size[j] = static_cast<float>(size[j]);
 }
 
 // Position of a global point in the LIDAR_TOP frame of key frame k (xy only).
@@ -142,8 +143,9 @@ void DetectorModel::detect_object(std::size_t i, std::size_t k, std::vector<Dete
   det.translation = {f.x + along * cy - across * sy, f.y + along * sy + across * cy,
                      f.z + t.centre_noise[2] * (p_.z_sigma0 + p_.z_sigma_per_m * d) * s};
   const double sigma_size = (p_.size_sigma0 + p_.size_sigma_per_m * d) * s;
-  for (int j = 0; j < 3; ++j) det.size[j] = agent.size[j] * pmath::exp(t.size_noise[j] * sigma_size);
-  det.size = as_float32(det.size);
+  Vec3 size{};
+  for (int j = 0; j < 3; ++j) size[j] = agent.size[j] * pmath::exp(t.size_noise[j] * sigma_size);
+  set_size(det, size);
   double yaw = f.yaw + t.yaw_noise * (cp.yaw_sigma0 + cp.yaw_sigma_per_m * d) * s;
   if (t.rng.bernoulli(cp.flip_probability)) yaw += kPi;
   det.yaw = pmath::wrap_angle(yaw);
@@ -181,13 +183,15 @@ void DetectorModel::add_false_positives(std::size_t k, Rng& rng, std::vector<Det
     if (std::fabs(local[0]) <= p_.range_half_width && std::fabs(local[1]) <= p_.range_half_width)
       near.push_back(i);
   }
-  const auto make = [&](ObjectClass cls, double x, double y, double z, Vec2 velocity, double score) {
+  // Arguments are drawn into named locals first: the evaluation order of call arguments is unspecified.
+  const auto make = [&](ObjectClass cls, const Vec3& at, const Vec2& velocity, double score) {
     const SizeModel m = category_size(typical_category(cls));
     Detection det;
     det.name = cls;
-    det.translation = {x, y, z};
-    for (int j = 0; j < 3; ++j) det.size[j] = m.mean[j] * pmath::exp(0.1 * rng.normal());
-    det.size = as_float32(det.size);
+    det.translation = at;
+    Vec3 size{};
+    for (int j = 0; j < 3; ++j) size[j] = m.mean[j] * pmath::exp(0.1 * rng.normal());
+    set_size(det, size);
     det.yaw = rng.uniform(-kPi, kPi);
     det.velocity = velocity;
     det.score = static_cast<float>(std::min(score, 0.999));
@@ -195,7 +199,9 @@ void DetectorModel::add_false_positives(std::size_t k, Rng& rng, std::vector<Det
   };
   const auto uniform_point = [&] {
     const double w = p_.range_half_width;
-    return from_lidar_frame(world_, k, rng.uniform(-w, w), rng.uniform(-w, w));
+    const double lx = rng.uniform(-w, w);
+    const double ly = rng.uniform(-w, w);
+    return from_lidar_frame(world_, k, lx, ly);
   };
   std::array<std::vector<ObjectClass>, kNumHeads> head_classes;
   for (std::size_t c = 0; c < kNumDetectionClasses; ++c) {
@@ -218,12 +224,15 @@ void DetectorModel::add_false_positives(std::size_t k, Rng& rng, std::vector<Det
       const double score = p_.score_threshold + rng.exponential(p_.fp_score_tail_mean);
       if (!near.empty() && rng.bernoulli(p_.fp_near_object_fraction)) {
         const AgentFrame& f = world_.agents[near[rng.below(near.size())]].frames[k];
-        make(cls, f.x + rng.normal(0.0, 1.5), f.y + rng.normal(0.0, 1.5), f.z + rng.normal(0.0, 0.3),
-             {f.vx + rng.normal(0.0, 0.5), f.vy + rng.normal(0.0, 0.5)}, score);
+        const Vec3 at{f.x + rng.normal(0.0, 1.5), f.y + rng.normal(0.0, 1.5), f.z + rng.normal(0.0, 0.3)};
+        const Vec2 velocity{f.vx + rng.normal(0.0, 0.5), f.vy + rng.normal(0.0, 0.5)};
+        make(cls, at, velocity, score);
       } else {
         const Vec2 at = uniform_point();
-        make(cls, at[0], at[1], category_size(typical_category(cls)).mean[2] / 2 + rng.normal(0.0, 0.3),
-             {rng.normal(0.0, 0.3), rng.normal(0.0, 0.3)}, score);
+        const Vec3 centre{at[0], at[1],
+                          category_size(typical_category(cls)).mean[2] / 2 + rng.normal(0.0, 0.3)};
+        const Vec2 velocity{rng.normal(0.0, 0.3), rng.normal(0.0, 0.3)};
+        make(cls, centre, velocity, score);
       }
     }
   }
@@ -233,8 +242,10 @@ void DetectorModel::add_false_positives(std::size_t k, Rng& rng, std::vector<Det
   for (std::uint64_t i = 0; i < confident; ++i) {
     const ObjectClass cls = pick_class(all);
     const Vec2 at = uniform_point();
-    make(cls, at[0], at[1], category_size(typical_category(cls)).mean[2] / 2 + rng.normal(0.0, 0.2),
-         {rng.normal(0.0, 0.5), rng.normal(0.0, 0.5)}, rng.uniform(0.3, 0.8));
+    const Vec3 centre{at[0], at[1], category_size(typical_category(cls)).mean[2] / 2 + rng.normal(0.0, 0.2)};
+    const Vec2 velocity{rng.normal(0.0, 0.5), rng.normal(0.0, 0.5)};
+    const double score = rng.uniform(0.3, 0.8);
+    make(cls, centre, velocity, score);
   }
   for (const Phantom& ph : phantoms_) {
     const Vec2 local = to_lidar_frame(world_, k, ph.translation[0], ph.translation[1]);
@@ -246,7 +257,7 @@ void DetectorModel::add_false_positives(std::size_t k, Rng& rng, std::vector<Det
     det.name = ph.name;
     det.translation = {ph.translation[0] + rng.normal(0.0, 0.15), ph.translation[1] + rng.normal(0.0, 0.15),
                        ph.translation[2]};
-    det.size = as_float32(ph.size);
+    set_size(det, ph.size);
     det.yaw = pmath::wrap_angle(ph.yaw + rng.normal(0.0, 0.05));
     det.velocity = {rng.normal(0.0, 0.2), rng.normal(0.0, 0.2)};
     det.score = static_cast<float>(score);

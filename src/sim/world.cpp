@@ -243,7 +243,8 @@ void SceneBuilder::add_driving_vehicles() {
       continue;
     }
     if (u < 0.6) {  // oncoming lanes
-      lateral = oncoming_side() * (place_.bernoulli(0.7) ? 3.5 : 7.0) + place_.normal(0, 0.3);
+      lateral = oncoming_side() * (place_.bernoulli(0.7) ? 3.5 : 7.0);
+      lateral += place_.normal(0, 0.3);
       heading_offset = kPi;
     } else if (u < 0.8) {  // the ego's lane, ahead or behind, at a similar speed
       lateral = place_.normal(0, 0.2);
@@ -281,19 +282,22 @@ void SceneBuilder::add_parked_vehicles() {
     const Category c = u < 0.8 ? Category::car : u < 0.94 ? Category::truck : Category::trailer;
     const double side = random_side();
     if (place_.bernoulli(0.1)) {  // a parking lot: perpendicular rows further off the road
-      const RoadPose at = on_road(random_s(), side * place_.uniform(12.0, 25.0));
-      add_static(c, at.x, at.y,
-                 at.heading + kPi / 2 + (place_.bernoulli(0.5) ? kPi : 0.0) + place_.normal(0, 0.1),
-                 Attribute::vehicle_parked);
+      const double s = random_s();
+      const RoadPose at = on_road(s, side * place_.uniform(12.0, 25.0));
+      const double flip = place_.bernoulli(0.5) ? kPi : 0.0;
+      const double yaw = at.heading + kPi / 2 + flip + place_.normal(0, 0.1);
+      add_static(c, at.x, at.y, yaw, Attribute::vehicle_parked);
       continue;
     }
-    const RoadPose at = on_road(random_s(), side * place_.uniform(5.5, 7.5));
+    const double s = random_s();
+    const RoadPose at = on_road(s, side * place_.uniform(5.5, 7.5));
     const double flip = place_.bernoulli(0.3) ? kPi : 0.0;
     add_static(c, at.x, at.y, at.heading + flip + place_.normal(0, 0.05), Attribute::vehicle_parked);
   }
   if (place_.bernoulli(p_.emergency_vehicle_probability)) {
     const Category c = place_.bernoulli(0.7) ? Category::emergency_police : Category::emergency_ambulance;
-    const RoadPose at = on_road(random_s(), random_side() * place_.uniform(3.0, 7.0));
+    const double s = random_s(), side = random_side();
+    const RoadPose at = on_road(s, side * place_.uniform(3.0, 7.0));
     const double cruise = place_.uniform(0.0, 12.0);
     DrivePlan plan = vehicle_plan(cruise);
     add_moving(c, plan, {at.x, at.y, at.heading, plan.initial_speed});
@@ -320,8 +324,8 @@ void SceneBuilder::add_pedestrian_groups() {
     const double side = random_side();
     const bool standing = place_.bernoulli(p_.standing_group_probability);
     const bool crossing = !standing && place_.bernoulli(0.15);
-    const RoadPose at =
-        on_road(random_s(), side * (crossing ? place_.uniform(6.0, 8.0) : place_.uniform(7.5, 11.0)));
+    const double s = random_s();
+    const RoadPose at = on_road(s, side * (crossing ? place_.uniform(6.0, 8.0) : place_.uniform(7.5, 11.0)));
     double heading =
         crossing ? at.heading - side * kPi / 2 : at.heading + (place_.bernoulli(0.5) ? kPi : 0.0);
     DrivePlan plan;
@@ -360,7 +364,8 @@ void SceneBuilder::add_pedestrian_groups() {
     }
   }
   if (place_.bernoulli(p_.animal_probability)) {
-    const RoadPose at = on_road(random_s(), random_side() * place_.uniform(6.0, 12.0));
+    const double s = random_s(), side = random_side();
+    const RoadPose at = on_road(s, side * place_.uniform(6.0, 12.0));
     DrivePlan plan;
     plan.cruise_speed = place_.uniform(0.0, 1.5);
     plan.initial_speed = plan.cruise_speed;
@@ -383,9 +388,10 @@ void SceneBuilder::add_cycles() {
   }
   const auto parked = count(p_.parked_cycles);
   for (std::uint64_t i = 0; i < parked; ++i) {
-    const RoadPose at = on_road(random_s(), random_side() * place_.uniform(7.0, 9.0));
-    add_static(place_.bernoulli(0.5) ? Category::bicycle : Category::motorcycle, at.x, at.y,
-               at.heading + kPi / 2 + place_.normal(0, 0.2), Attribute::cycle_without_rider);
+    const double s = random_s(), side = random_side();
+    const RoadPose at = on_road(s, side * place_.uniform(7.0, 9.0));
+    const Category c = place_.bernoulli(0.5) ? Category::bicycle : Category::motorcycle;
+    add_static(c, at.x, at.y, at.heading + kPi / 2 + place_.normal(0, 0.2), Attribute::cycle_without_rider);
   }
 }
 
@@ -396,7 +402,8 @@ void SceneBuilder::add_bicycle_racks() {
     Vec3 size = sample_size(Category::bicycle_rack);
     size[1] = std::clamp(size[1], 2.5, 9.0);
     size[0] = std::clamp(size[0], 1.2, 2.5);
-    const RoadPose at = on_road(random_s(), random_side() * place_.uniform(8.0, 11.0));
+    const double s = random_s(), side = random_side();
+    const RoadPose at = on_road(s, side * place_.uniform(8.0, 11.0));
     const double yaw = at.heading + place_.normal(0, 0.05);
     add_static(Category::bicycle_rack, at.x, at.y, yaw, Attribute::none, &size);
     const int slots = static_cast<int>((size[1] - 0.4) / 0.6);
@@ -407,9 +414,9 @@ void SceneBuilder::add_bicycle_racks() {
       const double across = (size[0] / 2 - 0.3) * place_.uniform(-0.5, 0.5);
       const double x = at.x + along * pmath::cos(yaw) - across * pmath::sin(yaw);
       const double y = at.y + along * pmath::sin(yaw) + across * pmath::cos(yaw);
-      add_static(place_.bernoulli(0.9) ? Category::bicycle : Category::motorcycle, x, y,
-                 yaw + kPi / 2 + (place_.bernoulli(0.5) ? kPi : 0.0) + place_.normal(0, 0.1),
-                 Attribute::cycle_without_rider);
+      const Category c = place_.bernoulli(0.9) ? Category::bicycle : Category::motorcycle;
+      const double flip = place_.bernoulli(0.5) ? kPi : 0.0;
+      add_static(c, x, y, yaw + kPi / 2 + flip + place_.normal(0, 0.1), Attribute::cycle_without_rider);
     }
   }
 }
@@ -438,8 +445,8 @@ void SceneBuilder::add_construction_zone() {
   }
   const auto workers = count(p_.zone_workers);
   for (std::uint64_t i = 0; i < workers; ++i) {
-    const RoadPose at =
-        on_road(s0 + place_.uniform(0.0, 20.0), barrier_lateral + side * place_.uniform(1.0, 4.0));
+    const double s = s0 + place_.uniform(0.0, 20.0);
+    const RoadPose at = on_road(s, barrier_lateral + side * place_.uniform(1.0, 4.0));
     DrivePlan plan;
     plan.cruise_speed = place_.bernoulli(0.5) ? place_.uniform(0.5, 1.2) : 0.0;
     plan.initial_speed = plan.cruise_speed;
@@ -448,8 +455,8 @@ void SceneBuilder::add_construction_zone() {
                {at.x, at.y, place_.uniform(-kPi, kPi), plan.cruise_speed});
   }
   if (place_.bernoulli(0.5)) {
-    const RoadPose at =
-        on_road(s0 + place_.uniform(0.0, 20.0), barrier_lateral + side * place_.uniform(2.0, 5.0));
+    const double s = s0 + place_.uniform(0.0, 20.0);
+    const RoadPose at = on_road(s, barrier_lateral + side * place_.uniform(2.0, 5.0));
     if (place_.bernoulli(0.6)) {
       add_static(Category::construction, at.x, at.y, at.heading + place_.normal(0, 0.5),
                  Attribute::vehicle_parked);
@@ -469,7 +476,8 @@ void SceneBuilder::add_scattered_static() {
   const auto barrier_groups = count(p_.scattered_barriers / 2.0);
   for (std::uint64_t g = 0; g < barrier_groups; ++g) {
     double s = random_s();
-    const double lateral = random_side() * place_.uniform(4.0, 12.0);
+    const double side = random_side();
+    const double lateral = side * place_.uniform(4.0, 12.0);
     const std::uint64_t n = 1 + place_.below(3);
     for (std::uint64_t i = 0; i < n; ++i) {
       const Vec3 size = sample_size(Category::barrier);
@@ -481,17 +489,20 @@ void SceneBuilder::add_scattered_static() {
   }
   const auto cones = count(p_.scattered_cones);
   for (std::uint64_t i = 0; i < cones; ++i) {
-    const RoadPose at = on_road(random_s(), random_side() * place_.uniform(2.0, 10.0));
+    const double s = random_s(), side = random_side();
+    const RoadPose at = on_road(s, side * place_.uniform(2.0, 10.0));
     add_static(Category::trafficcone, at.x, at.y, place_.uniform(-kPi, kPi), Attribute::none);
   }
   const auto bins = count(p_.pushable_pullable);
   for (std::uint64_t i = 0; i < bins; ++i) {
-    const RoadPose at = on_road(random_s(), random_side() * place_.uniform(8.0, 12.0));
+    const double s = random_s(), side = random_side();
+    const RoadPose at = on_road(s, side * place_.uniform(8.0, 12.0));
     add_static(Category::pushable_pullable, at.x, at.y, place_.uniform(-kPi, kPi), Attribute::none);
   }
   const auto debris = count(p_.debris);
   for (std::uint64_t i = 0; i < debris; ++i) {
-    const RoadPose at = on_road(random_s(), place_.uniform(-5.0, 5.0));
+    const double s = random_s();
+    const RoadPose at = on_road(s, place_.uniform(-5.0, 5.0));
     add_static(Category::debris, at.x, at.y, place_.uniform(-kPi, kPi), Attribute::none);
   }
 }

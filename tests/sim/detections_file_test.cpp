@@ -87,7 +87,11 @@ TEST_F(DetectionsFile, BoxFieldsAreWellFormed) {
       ASSERT_EQ(b["size"].size(), 3u);
       ASSERT_EQ(b["rotation"].size(), 4u);
       ASSERT_EQ(b["velocity"].size(), 2u);
-      for (const auto& s : b["size"]) EXPECT_GT(s.get<double>(), 0.0);
+      for (const auto& s : b["size"]) {
+        EXPECT_GT(s.get<double>(), 0.0);
+        // float32 values, as CenterPoint writes them (this once broke under -O2 only).
+        EXPECT_EQ(static_cast<double>(static_cast<float>(s.get<double>())), s.get<double>());
+      }
       const auto& q = b["rotation"];
       EXPECT_EQ(q[1].get<double>(), 0.0);
       EXPECT_EQ(q[2].get<double>(), 0.0);

@@ -46,3 +46,17 @@ TEST(SimulateCommand, MiniSplitWorksWithTheMiniVersion) {
 
 }  // namespace
 }  // namespace scoretrack::sim
+
+namespace scoretrack::sim {
+namespace {
+
+TEST(SimulateCommand, OisFlagForwardsToThePersistExperiment) {
+  const auto dir = testing::fresh_dir("cli_ois");
+  ASSERT_EQ(run("--out " + dir.string() + " --seed 3 --ois"), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "ois_frames.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "ois_ground_truth.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "detections.json"));
+}
+
+}  // namespace
+}  // namespace scoretrack::sim

@@ -3,6 +3,7 @@
 // distance, occlusion and few points, bursts of misses, noise growing with distance, scores correlated
 // with being a true positive, false positives (a long low-score tail, some confident, persistent
 // phantoms), class confusion and duplicates, emitted head by head in descending score.
+#include <array>
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -15,10 +16,10 @@
 namespace scoretrack::sim {
 
 struct Detection {
-  Vec3 translation{};  // global
-  Vec3 size{};         // w, l, h (float32 values, as CenterPoint writes them)
-  double yaw = 0.0;    // about +z, global
-  Vec2 velocity{};     // global
+  Vec3 translation{};           // global
+  std::array<float, 3> size{};  // w, l, h: float32 like CenterPoint's network output
+  double yaw = 0.0;             // about +z, global
+  Vec2 velocity{};              // global
   ObjectClass name = ObjectClass::car;
   float score = 0.0f;
   std::int32_t agent = -1;  // the simulated object it came from, -1 for a false positive
