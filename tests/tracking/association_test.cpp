@@ -41,6 +41,25 @@ TEST(GreedyAssociator, PairsBeyondTheGateAreNeverMatched) {
   EXPECT_EQ(pairs(g.associate({dets, tracks, 2.5f})), (std::vector<std::pair<int, int>>{{0, 0}}));
 }
 
+TEST(GreedyAssociator, GridSearchGivesExactlyTheFullScanResult) {
+  sim::Rng rng(99);
+  GreedyAssociator full(std::numeric_limits<std::size_t>::max());
+  GreedyAssociator grid(0);
+  for (int trial = 0; trial < 500; ++trial) {
+    const int n = static_cast<int>(rng.below(60));
+    const int m = static_cast<int>(rng.below(80));
+    const double span = rng.uniform(1.0, 40.0);
+    const double origin = rng.uniform(-2000.0, 2000.0);
+    std::vector<Point2f> dets, tracks;
+    // Coarse coordinates make exact distance ties and boundary cases common.
+    auto coord = [&] { return static_cast<float>(origin + std::round(rng.uniform(0, span) * 4) / 4); };
+    for (int i = 0; i < n; ++i) dets.push_back({coord(), coord()});
+    for (int j = 0; j < m; ++j) tracks.push_back({coord(), coord()});
+    const float gate = static_cast<float>(std::round(rng.uniform(0.0, 5.0) * 4) / 4);
+    ASSERT_EQ(pairs(full.associate({dets, tracks, gate})), pairs(grid.associate({dets, tracks, gate}))) << trial;
+  }
+}
+
 // Brute force over all partial matchings: most allowed pairs first, then smallest total distance.
 std::pair<int, double> brute_force(const std::vector<Point2f>& dets, const std::vector<Point2f>& tracks, float gate) {
   std::pair<int, double> best{0, 0.0};

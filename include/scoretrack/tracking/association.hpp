@@ -3,6 +3,8 @@
 // computed in float32 exactly as the reference trackers' numpy code does; pairs farther apart than the
 // class gate are forbidden.
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <memory>
 #include <span>
 #include <vector>
@@ -43,13 +45,19 @@ class Associator {
 
 // CenterPoint's greedy_assignment: detections in serving order each take the nearest free allowed
 // tracklet (the lowest tracklet index on ties). Greedy by detection, not by globally smallest distance.
+// Large problems (long-lived tracklets of many false positives) use a uniform grid with cells of the
+// gate's size, so each detection looks at the tracklets of its 3 x 3 neighbourhood only; the result is
+// the same as the full scan.
 class GreedyAssociator final : public Associator {
  public:
+  explicit GreedyAssociator(std::size_t min_pairs_for_grid = 4096) : min_pairs_for_grid_(min_pairs_for_grid) {}
   std::vector<Match> associate(const AssociationProblem& problem) override;
 
  private:
+  std::vector<Match> associate_with_grid(const AssociationProblem& problem);
+  std::size_t min_pairs_for_grid_;
   std::vector<unsigned char> taken_;
-  std::vector<int> cell_order_;
+  std::vector<std::pair<std::int64_t, int>> cells_;  // (cell key, tracklet index), sorted
 };
 
 // Optimal assignment over the allowed pairs: the largest number of matches, and among those the
