@@ -1,6 +1,6 @@
 #pragma once
 // The persist command's input: sequences of RGB-D frames with camera poses and 2-D instance detections
-// (format: README-format.md next to this header).
+// (format: docs/persist.md).
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // Every number of the world and detector models, grouped by what it controls. The values of each
-// difficulty preset are set in src/sim/model_params.cpp and documented in README-model.md; they were
+// difficulty preset are set in src/sim/model_params.cpp and documented in docs/simulator.md; they were
 // chosen a priori to look like nuScenes / CenterPoint, never fitted to make a tracker score well.
 #include <array>
 #include <optional>
