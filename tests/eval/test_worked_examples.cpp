@@ -26,7 +26,8 @@ TEST(WorkedExamples, ThresholdsInterpolateTheTpScoresOverTheRecallGrid) {
   for (std::uint32_t i = 0; i < 8; ++i) gt.push_back({0, 10.0 * i, 0, i});
   for (std::uint32_t i = 0; i < 5; ++i) pred.push_back({0, 10.0 * i, 0.5, i, scores[i]});
   const auto scenes = std::vector{make_scene(1, gt, pred)};
-  ClassEvaluation ev(scenes, ObjectClass::car, default_eval_config(), MotmetricsCompat::v1_4);
+  const EvalConfig cfg = default_eval_config();  // ClassEvaluation keeps a reference to it
+  ClassEvaluation ev(scenes, ObjectClass::car, cfg, MotmetricsCompat::v1_4);
   ev.compute_thresholds();
   const auto& th = ev.thresholds();  // array order: entry 39 - m for grid index m
   ASSERT_EQ(th.size(), 40u);
