@@ -2,29 +2,21 @@
 // Shared helpers of the sweep tests: the scoretrack binary, and a small simulated dataset made once per
 // test binary with `scoretrack simulate`.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "../e2e/cli.hpp"
+
 namespace scoretrack::sweep::testing {
 
-struct CommandResult {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
+using scoretrack::testing::CommandResult;
 
+// The e2e helper, under the name the sweep tests use.
 inline CommandResult run_cli(const std::string& args) {
-  const std::string cmd = std::string(SCORETRACK_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return scoretrack::testing::run(args);
 }
 
 inline std::string read_bytes(const std::filesystem::path& p) {
