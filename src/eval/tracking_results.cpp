@@ -79,6 +79,7 @@ TrackingResults read_tracking_submission(const std::filesystem::path& path) {
       t.rotation = b.rotation;
       t.velocity = b.velocity;
       t.tracking_id.assign(b.tracking_id);
+      t.num_pts = b.num_pts;
       t.name = b.name;
       t.score = b.score;
     }

@@ -391,12 +391,19 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
       } else if (tracking && key == "tracking_id") {
         if (v.get_string().get(box.tracking_id)) fail_box("\"tracking_id\" must be a string");
         has_id = true;
+      } else if (tracking && key == "num_pts") {
+        // The devkit takes int(content["num_pts"]): any finite number, truncated.
+        double n = 0;
+        if (v.get_double().get(n) || !std::isfinite(n) || std::abs(n) > 2e9) {
+          fail_box("\"num_pts\" must be a finite number");
+        }
+        box.num_pts = static_cast<int>(n);
       } else if (key == "sample_token") {
         std::string_view tok;
         if (v.get_string().get(tok)) fail_box("\"sample_token\" must be a string");
         has_token = true;
       }
-      // Other fields (attribute_name, num_pts, ego_translation, ...) are not needed here.
+      // Other fields (attribute_name, ego_translation, ...) are not needed here.
     }
     const char* missing = !has_t ? "translation"
                           : !has_s ? "size"

@@ -84,6 +84,27 @@ TEST(EvalCli, WritesTheDevkitFilesAndPrintsTheTable) {
   EXPECT_NE(r.out.find("Eval time: "), std::string::npos);
 }
 
+// The devkit reads a prediction's optional num_pts and its zero-point filter drops boxes that say 0.
+TEST(EvalCli, PredictionsThatSayZeroPointsAreRemoved) {
+  const std::string full_car_row =
+      "\ncar     \t1.000\t0.300\t1.000\t1.000\t6\t1.000\t0.300\t1\t0\t0.0\t6\t0\t0\t0\t0\t0.00\t0.00\n";
+  for (const int pts : {5, 0}) {
+    TempDir dir;
+    const FakeDb db = synthetic_database();
+    db.write(dir.path() / "v1.0-mini");
+    auto sub = synthetic_submission(db);
+    for (auto& [token, boxes] : sub["results"].items()) {
+      for (auto& b : boxes) {
+        if (b["tracking_id"] == "c1") b["num_pts"] = pts;
+      }
+    }
+    write_json(dir.path() / "results.json", sub);
+    const auto r = run_cli(base_args(dir) + " --split mysplit", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.find(full_car_row) != std::string::npos, pts != 0) << "num_pts " << pts << "\n" << r.out;
+  }
+}
+
 void expect_failure_without_output(const CliRun& r, const TempDir& dir, const std::string& needle) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;

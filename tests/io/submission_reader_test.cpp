@@ -125,5 +125,31 @@ TEST(SubmissionReader, TrackingKindReadsIdsAndOnlyTrackingClasses) {
   EXPECT_THROW(rb.read(rb.samples()[0]), InputError);
 }
 
+TEST(SubmissionReader, TrackingKindReadsOptionalNumPtsTruncatedLikePythonInt) {
+  TempDir dir;
+  auto box = [](const std::string& extra) {
+    return R"({"sample_token": "s1", "translation": [1, 2, 3], "size": [1, 1, 1], "rotation": [1, 0, 0, 0], )"
+           R"("velocity": [0, 0], "tracking_id": "7", "tracking_name": "car", "tracking_score": 0.5)" +
+           extra + "}";
+  };
+  const auto path = dir.write("t.json", file_with(box("") + "," + box(R"(, "num_pts": 0)") + "," +
+                                                   box(R"(, "num_pts": 12.9)")));
+  SubmissionReader r(path, {.kind = SubmissionKind::tracking});
+  const auto b = r.read(r.samples()[0]);
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_EQ(b[0].num_pts, -1);
+  EXPECT_EQ(b[1].num_pts, 0);
+  EXPECT_EQ(b[2].num_pts, 12);
+  const auto bad = dir.write("b.json", file_with(box(R"(, "num_pts": "many")")));
+  SubmissionReader rb(bad, {.kind = SubmissionKind::tracking});
+  try {
+    rb.read(rb.samples()[0]);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("num_pts"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("box 0"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace scoretrack::io

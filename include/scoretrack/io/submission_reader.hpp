@@ -22,6 +22,9 @@ enum class SubmissionKind { detection, tracking };
 struct SubmissionBox : Box {
   // Tracking submissions only; points into the reader's buffer, valid until the next read().
   std::string_view tracking_id;
+  // The optional "num_pts" (tracking submissions); -1 when absent, as the devkit reads it. A box with 0
+  // is removed by the evaluation's zero-point filter.
+  int num_pts = -1;
 };
 
 struct SampleSlice {
