@@ -99,8 +99,7 @@ void add_persist_command(CLI::App& app) {
   auto options = std::make_shared<PersistOptions>();
   auto* cmd = app.add_subcommand(
       "persist", "Persistent object labels with the Object Integrity Score (Choi et al. 2019)");
-  cmd->add_option("--input", options->input, "Frames JSON (docs/persist.md)")
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--input", options->input, "Frames JSON (docs/persist.md)")->check(CLI::ExistingFile);
   cmd->add_option("--output", options->output, "Object map JSON to write");
   cmd->add_option("--config", options->config, "OIS config JSON (configs/ois.json)")
       ->check(CLI::ExistingFile);

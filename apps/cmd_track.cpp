@@ -38,22 +38,32 @@ std::vector<std::string> split_list(const std::string& s) {
 
 std::pair<std::string, std::string> key_value(const std::string& s, const char* flag) {
   const auto eq = s.find('=');
-  if (eq == std::string::npos || eq == 0) throw ConfigError(std::string(flag) + " expects KEY=VALUE, got '" + s + "'");
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError(std::string(flag) + " expects KEY=VALUE, got '" + s + "'");
   return {s.substr(0, eq), s.substr(eq + 1)};
 }
 
 tracking::TrackerConfig effective_config(const TrackArgs& a) {
   tracking::TrackerConfig c;
   if (!a.config.empty()) {
-    if (auto p = tracking::preset(a.config)) c = *p;  // a bare preset name is accepted too
-    else c = tracking::load_config_file(a.config);
+    if (auto p = tracking::preset(a.config))
+      c = *p;  // a bare preset name is accepted too
+    else
+      c = tracking::load_config_file(a.config);
   }
-  const std::pair<const char*, const std::string*> flags[] = {
-      {"lifecycle", &a.lifecycle},         {"score_update", &a.score_update},   {"decay", &a.decay},
-      {"max_age", &a.max_age},             {"min_hits", &a.min_hits},           {"activation_threshold", &a.activation},
-      {"deletion_threshold", &a.deletion}, {"detection_threshold", &a.detection}, {"association", &a.association},
-      {"backprojection", &a.backprojection}, {"tracked_classes", &a.classes}, {"output_classes", &a.output_classes},
-      {"max_boxes_per_sample", &a.max_boxes}};
+  const std::pair<const char*, const std::string*> flags[] = {{"lifecycle", &a.lifecycle},
+                                                              {"score_update", &a.score_update},
+                                                              {"decay", &a.decay},
+                                                              {"max_age", &a.max_age},
+                                                              {"min_hits", &a.min_hits},
+                                                              {"activation_threshold", &a.activation},
+                                                              {"deletion_threshold", &a.deletion},
+                                                              {"detection_threshold", &a.detection},
+                                                              {"association", &a.association},
+                                                              {"backprojection", &a.backprojection},
+                                                              {"tracked_classes", &a.classes},
+                                                              {"output_classes", &a.output_classes},
+                                                              {"max_boxes_per_sample", &a.max_boxes}};
   for (const auto& [name, value] : flags) {
     if (!value->empty()) tracking::set_parameter(c, name, *value);
   }
@@ -84,7 +94,8 @@ void run_track(const TrackArgs& a) {
     frames = io::read_frames_meta(a.frames);
   } else if (!a.dataroot.empty()) {
     if (!a.scenes.empty()) {
-      frames = io::frames_from_tables(a.dataroot, a.version, split_list(a.scenes), io::SceneSelection::all_required);
+      frames = io::frames_from_tables(a.dataroot, a.version, split_list(a.scenes),
+                                      io::SceneSelection::all_required);
     } else if (!a.split.empty()) {
       frames = io::frames_from_tables(a.dataroot, a.version,
                                       io::resolve_split(a.split, a.version, a.dataroot + "/" + a.version),
@@ -109,13 +120,15 @@ void run_track(const TrackArgs& a) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   if (stats.frames_without_detections) {
-    spdlog::warn("{} of {} frames have no detections in {}; tracked as empty frames", stats.frames_without_detections,
-                 stats.frames, a.detections);
+    spdlog::warn("{} of {} frames have no detections in {}; tracked as empty frames",
+                 stats.frames_without_detections, stats.frames, a.detections);
   }
-  if (stats.extra_samples) spdlog::warn("{} samples of {} are not in the frame list and were skipped", stats.extra_samples, a.detections);
+  if (stats.extra_samples)
+    spdlog::warn("{} samples of {} are not in the frame list and were skipped", stats.extra_samples,
+                 a.detections);
   if (stats.boxes_dropped_over_limit) {
-    spdlog::warn("{} boxes dropped in {} samples over the limit of {} boxes per sample", stats.boxes_dropped_over_limit,
-                 stats.samples_over_limit, config.max_boxes_per_sample);
+    spdlog::warn("{} boxes dropped in {} samples over the limit of {} boxes per sample",
+                 stats.boxes_dropped_over_limit, stats.samples_over_limit, config.max_boxes_per_sample);
   }
   spdlog::info("tracked {} frames in {} scenes: {} detections in, {} boxes in {} tracks out -> {} ({:.2f} s)",
                stats.frames, stats.scenes, stats.detections_read, stats.boxes_written, stats.tracks, a.output,
@@ -126,12 +139,14 @@ void run_track(const TrackArgs& a) {
 
 void add_track_command(CLI::App& app) {
   auto args = std::make_shared<TrackArgs>();
-  auto* cmd = app.add_subcommand("track", "Track detections (CenterPoint format) into a nuScenes tracking submission");
+  auto* cmd = app.add_subcommand("track",
+                                 "Track detections (CenterPoint format) into a nuScenes tracking submission");
   cmd->add_option("--detections", args->detections, "Detection submission JSON (CenterPoint output)");
   cmd->add_option("--frames", args->frames, "CenterPoint frames_meta.json giving the frame order");
   cmd->add_option("--dataroot", args->dataroot, "nuScenes root (frame order from the tables)");
   cmd->add_option("--version", args->version, "Database version folder")->capture_default_str();
-  cmd->add_option("--split", args->split, "Split name (train, val, test, mini_train, mini_val, or splits.json)");
+  cmd->add_option("--split", args->split,
+                  "Split name (train, val, test, mini_train, mini_val, or splits.json)");
   cmd->add_option("--scenes", args->scenes, "Comma-separated scene names instead of --split");
   cmd->add_option("--config", args->config, "Tracker config JSON (configs/*.json) or preset name");
   cmd->add_option("--output", args->output, "Tracking submission JSON to write");
@@ -140,19 +155,24 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--decay", args->decay, "Score decay per frame (score lifecycle)");
   cmd->add_option("--max-age", args->max_age, "Frames a tracklet may age (1 = matched this frame)");
   cmd->add_option("--min-hits", args->min_hits, "Consecutive matches before a tracklet is written");
-  cmd->add_option("--activation-threshold", args->activation, "Coasting tracklets above it are written (none = never)");
-  cmd->add_option("--deletion-threshold", args->deletion, "Tracklets at or below it after a miss are deleted (none = never)");
+  cmd->add_option("--activation-threshold", args->activation,
+                  "Coasting tracklets above it are written (none = never)");
+  cmd->add_option("--deletion-threshold", args->deletion,
+                  "Tracklets at or below it after a miss are deleted (none = never)");
   cmd->add_option("--detection-threshold", args->detection, "Newborns above it are written (none = all)");
   cmd->add_option("--association", args->association, "greedy | hungarian");
-  cmd->add_option("--backprojection", args->backprojection, "centerpoint | cbmot (float rounding of the motion step)");
+  cmd->add_option("--backprojection", args->backprojection,
+                  "centerpoint | cbmot (float rounding of the motion step)");
   cmd->add_option("--classes", args->classes, "Comma-separated classes to track");
   cmd->add_option("--output-classes", args->output_classes, "Comma-separated classes to write");
   cmd->add_option("--max-boxes-per-sample", args->max_boxes, "Highest-scoring boxes kept per sample");
   cmd->add_option("--max-distance", args->max_distance, "Per-class gate, CLASS=METRES (repeatable)");
   cmd->add_option("--set", args->sets, "Any config parameter, NAME=VALUE (repeatable)");
   cmd->add_option("--meta", args->meta, "Override a meta flag of the output, KEY=true|false (repeatable)");
-  cmd->add_flag("--sort-by-score", args->sort_by_score, "Serve detections by descending score, not input order");
-  cmd->add_flag("--ignore-extra-samples", args->ignore_extra, "Skip detections of samples not in the frame list");
+  cmd->add_flag("--sort-by-score", args->sort_by_score,
+                "Serve detections by descending score, not input order");
+  cmd->add_flag("--ignore-extra-samples", args->ignore_extra,
+                "Skip detections of samples not in the frame list");
   cmd->add_flag("--dump-config", args->dump_config, "Print the effective config as JSON");
   cmd->callback([args] { run_track(*args); });
 }

@@ -27,7 +27,8 @@ class Progress {
     if (percent == last_percent_ && done != total) return;
     last_percent_ = percent;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double eta = done > 0 ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
+    const double eta =
+        done > 0 ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
     std::fprintf(stderr, "\r%s %3d%% (%zu/%zu) %.1fs, ETA %.1fs\033[K", label_.c_str(), percent, done, total,
                  elapsed, eta);
     shown_ = true;

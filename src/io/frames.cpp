@@ -18,7 +18,8 @@ void validate_frames(const std::vector<Frame>& frames, const std::string& source
     const Frame& f = frames[i];
     const std::string place = "frame " + std::to_string(i) + " (token " + f.token + ")";
     if (!seen.insert(f.token).second) throw InputError(source, place, "duplicate sample token");
-    if (i == 0 && !f.first) throw InputError(source, place, "the first frame must start a scene (\"first\": true)");
+    if (i == 0 && !f.first)
+      throw InputError(source, place, "the first frame must start a scene (\"first\": true)");
     if (!std::isfinite(f.timestamp)) throw InputError(source, place, "non-finite timestamp");
     if (i > 0 && !f.first && !(f.timestamp > frames[i - 1].timestamp)) {
       throw InputError(source, place, "timestamp does not increase inside its scene");
@@ -47,8 +48,10 @@ std::vector<Frame> read_frames_meta(const std::filesystem::path& path) {
     const auto tok = f.find("token");
     const auto ts = f.find("timestamp");
     const auto first = f.find("first");
-    if (tok == f.end() || !tok->is_string()) throw InputError(path.string(), place, "\"token\" must be a string");
-    if (ts == f.end() || !ts->is_number()) throw InputError(path.string(), place, "\"timestamp\" must be a number");
+    if (tok == f.end() || !tok->is_string())
+      throw InputError(path.string(), place, "\"token\" must be a string");
+    if (ts == f.end() || !ts->is_number())
+      throw InputError(path.string(), place, "\"timestamp\" must be a number");
     if (first == f.end() || !first->is_boolean()) {
       throw InputError(path.string(), place, "\"first\" must be a boolean");
     }
@@ -79,7 +82,8 @@ std::string get_string_field(simdjson::ondemand::object& obj, const char* key, c
                              std::size_t index) {
   std::string_view v;
   if (obj[key].get_string().get(v)) {
-    throw InputError(file, "record " + std::to_string(index), std::string("missing or non-string field \"") + key + "\"");
+    throw InputError(file, "record " + std::to_string(index),
+                     std::string("missing or non-string field \"") + key + "\"");
   }
   return std::string(v);
 }
@@ -157,7 +161,8 @@ std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, con
     std::int64_t count = 0;
     while (!token.empty()) {
       const auto s = samples.find(token);
-      if (s == samples.end()) throw InputError(sample_file, "sample " + token + " of " + name, "sample not in table");
+      if (s == samples.end())
+        throw InputError(sample_file, "sample " + token + " of " + name, "sample not in table");
       if (s->second.scene_token != scene_token_by_name[name]) {
         throw InputError(sample_file, "sample " + token, "belongs to another scene than " + name);
       }
@@ -176,7 +181,8 @@ std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, con
       throw InputError((dir / "scene.json").string(), name, "nbr_samples does not match the sample chain");
     }
   }
-  if (frames.empty()) throw InputError((dir / "scene.json").string(), "", "none of the selected scenes is in the database");
+  if (frames.empty())
+    throw InputError((dir / "scene.json").string(), "", "none of the selected scenes is in the database");
   validate_frames(frames, sample_file);
   return frames;
 }

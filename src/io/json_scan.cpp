@@ -36,10 +36,10 @@ std::size_t ValueEndFinder::feed(const char* data, std::size_t size) {
   }
   while (i + 16 <= size) {
     const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(data + i));
-    const __m128i special = _mm_or_si128(
-        _mm_or_si128(_mm_cmpeq_epi8(v, quote), _mm_cmpeq_epi8(v, backslash)),
-        _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(v, open_a), _mm_cmpeq_epi8(v, close_a)),
-                     _mm_or_si128(_mm_cmpeq_epi8(v, open_o), _mm_cmpeq_epi8(v, close_o))));
+    const __m128i special =
+        _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(v, quote), _mm_cmpeq_epi8(v, backslash)),
+                     _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(v, open_a), _mm_cmpeq_epi8(v, close_a)),
+                                  _mm_or_si128(_mm_cmpeq_epi8(v, open_o), _mm_cmpeq_epi8(v, close_o))));
     auto mask = static_cast<unsigned>(_mm_movemask_epi8(special));
     while (mask != 0) {
       const int bit = __builtin_ctz(mask);
@@ -47,22 +47,29 @@ std::size_t ValueEndFinder::feed(const char* data, std::size_t size) {
       const char c = data[i + static_cast<std::size_t>(bit)];
       if (in_string_) {
         if (c == '\\') {
-          if (bit == 15) escaped_ = true;
-          else mask &= ~(1u << (bit + 1));  // the escaped byte cannot end the string
+          if (bit == 15)
+            escaped_ = true;
+          else
+            mask &= ~(1u << (bit + 1));  // the escaped byte cannot end the string
         } else if (c == '"') {
           in_string_ = false;
         }
         continue;
       }
       switch (c) {
-        case '"': in_string_ = true; break;
+        case '"':
+          in_string_ = true;
+          break;
         case '[':
-        case '{': ++depth_; break;
+        case '{':
+          ++depth_;
+          break;
         case ']':
         case '}':
           if (--depth_ == 0) return i + static_cast<std::size_t>(bit) + 1;
           break;
-        default: break;  // a backslash outside a string: the parser will reject the slice
+        default:
+          break;  // a backslash outside a string: the parser will reject the slice
       }
     }
     i += 16;
@@ -103,9 +110,13 @@ std::size_t ValueEndFinder::feed(const char* data, std::size_t size) {
     while (i < size && !kStructural[static_cast<unsigned char>(data[i])]) ++i;
     if (i >= size) return npos;
     switch (data[i]) {
-      case '"': in_string_ = true; break;
+      case '"':
+        in_string_ = true;
+        break;
       case '[':
-      case '{': ++depth_; break;
+      case '{':
+        ++depth_;
+        break;
       default:
         if (--depth_ == 0) return i + 1;
     }

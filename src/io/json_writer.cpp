@@ -16,13 +16,27 @@ JsonWriter& JsonWriter::string(std::string_view s) {
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"': buf_.append("\\\""); break;
-      case '\\': buf_.append("\\\\"); break;
-      case '\n': buf_.append("\\n"); break;
-      case '\r': buf_.append("\\r"); break;
-      case '\t': buf_.append("\\t"); break;
-      case '\b': buf_.append("\\b"); break;
-      case '\f': buf_.append("\\f"); break;
+      case '"':
+        buf_.append("\\\"");
+        break;
+      case '\\':
+        buf_.append("\\\\");
+        break;
+      case '\n':
+        buf_.append("\\n");
+        break;
+      case '\r':
+        buf_.append("\\r");
+        break;
+      case '\t':
+        buf_.append("\\t");
+        break;
+      case '\b':
+        buf_.append("\\b");
+        break;
+      case '\f':
+        buf_.append("\\f");
+        break;
       default:
         if (c < 0x20) {
           static constexpr char kHex[] = "0123456789abcdef";

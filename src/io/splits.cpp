@@ -83,7 +83,8 @@ std::optional<std::vector<std::string>> official_split_scenes(std::string_view s
 }
 
 std::optional<std::string_view> split_version_suffix(std::string_view split) {
-  if (split == "train" || split == "val" || split == "train_detect" || split == "train_track") return "trainval";
+  if (split == "train" || split == "val" || split == "train_detect" || split == "train_track")
+    return "trainval";
   if (split == "mini_train" || split == "mini_val") return "mini";
   if (split == "test") return "test";
   return std::nullopt;

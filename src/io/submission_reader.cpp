@@ -25,7 +25,8 @@ struct StringHash {
 
 class FileDescriptor {
  public:
-  explicit FileDescriptor(const std::filesystem::path& path) : fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {
+  explicit FileDescriptor(const std::filesystem::path& path)
+      : fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {
     if (fd_ < 0) throw InputError(path.string(), "", std::string("cannot open: ") + std::strerror(errno));
   }
   FileDescriptor(const FileDescriptor&) = delete;
@@ -59,7 +60,10 @@ class BlockScanner {
 
   // While a mark is set, refills keep the bytes from the mark on, so that a whole value can be parsed in
   // place from the buffer (which always has simdjson's padding after its data).
-  void set_mark() { mark_ = pos_; marked_ = true; }
+  void set_mark() {
+    mark_ = pos_;
+    marked_ = true;
+  }
   void clear_mark() { marked_ = false; }
   const char* marked_data() const { return buf_.data() + mark_; }
   std::size_t marked_size() const { return pos_ - mark_; }
@@ -105,27 +109,46 @@ class BlockScanner {
       }
       const char e = next();
       switch (e) {
-        case '"': case '\\': case '/': s.push_back(e); break;
-        case 'b': s.push_back('\b'); break;
-        case 'f': s.push_back('\f'); break;
-        case 'n': s.push_back('\n'); break;
-        case 'r': s.push_back('\r'); break;
-        case 't': s.push_back('\t'); break;
+        case '"':
+        case '\\':
+        case '/':
+          s.push_back(e);
+          break;
+        case 'b':
+          s.push_back('\b');
+          break;
+        case 'f':
+          s.push_back('\f');
+          break;
+        case 'n':
+          s.push_back('\n');
+          break;
+        case 'r':
+          s.push_back('\r');
+          break;
+        case 't':
+          s.push_back('\t');
+          break;
         case 'u': {
           unsigned v = 0;
           for (int k = 0; k < 4; ++k) {
             const char h = next();
             v <<= 4;
-            if (h >= '0' && h <= '9') v |= static_cast<unsigned>(h - '0');
-            else if (h >= 'a' && h <= 'f') v |= static_cast<unsigned>(h - 'a' + 10);
-            else if (h >= 'A' && h <= 'F') v |= static_cast<unsigned>(h - 'A' + 10);
-            else fail("bad \\u escape");
+            if (h >= '0' && h <= '9')
+              v |= static_cast<unsigned>(h - '0');
+            else if (h >= 'a' && h <= 'f')
+              v |= static_cast<unsigned>(h - 'a' + 10);
+            else if (h >= 'A' && h <= 'F')
+              v |= static_cast<unsigned>(h - 'A' + 10);
+            else
+              fail("bad \\u escape");
           }
           if (v >= 0x80) fail("non-ASCII \\u escape in a key");
           s.push_back(static_cast<char>(v));
           break;
         }
-        default: fail("bad escape in string");
+        default:
+          fail("bad escape in string");
       }
     }
   }
@@ -139,8 +162,8 @@ class BlockScanner {
     if (c == '[' || c == '{') {
       ValueEndFinder finder;
       for (;;) {
-        if (pos_ == end_ && !refill()) fail("unexpected end of file inside a value that starts at byte " +
-                                            std::to_string(start));
+        if (pos_ == end_ && !refill())
+          fail("unexpected end of file inside a value that starts at byte " + std::to_string(start));
         const std::size_t n = finder.feed(buf_.data() + pos_, end_ - pos_);
         const std::size_t used = n == ValueEndFinder::npos ? end_ - pos_ : n;
         if (capture) capture->append(buf_.data() + pos_, used);
@@ -154,8 +177,8 @@ class BlockScanner {
       return start;
     }
     if (c == ']' || c == '}' || c == ',' || c == ':') fail("expected a value");
-    for (int d = peek(); d >= 0 && d != ',' && d != '}' && d != ']' && d != ' ' && d != '\n' && d != '\r' &&
-                         d != '\t';
+    for (int d = peek();
+         d >= 0 && d != ',' && d != '}' && d != ']' && d != ' ' && d != '\n' && d != '\r' && d != '\t';
          d = peek()) {
       if (capture) capture->push_back(static_cast<char>(d));
       ++pos_;
@@ -262,7 +285,8 @@ void SubmissionReader::scan(const ScanVisitor* visitor) {
             impl_->index.emplace(token, samples_.size());
             samples_.push_back({std::move(token), start, scan.offset() - start});
             if (now) {
-              visitor->on_parsed(samples_.back(), parse(scan.marked_data(), scan.marked_size(), samples_.back()));
+              visitor->on_parsed(samples_.back(),
+                                 parse(scan.marked_data(), scan.marked_size(), samples_.back()));
               scan.clear_mark();
             }
             scan.skip_ws();
@@ -327,13 +351,15 @@ void read_numbers(element v, std::array<double, N>& out, const char* field, cons
 std::span<const SubmissionBox> SubmissionReader::read(const SampleSlice& sample) {
   auto& impl = *impl_;
   const std::size_t len = static_cast<std::size_t>(sample.length);
-  if (impl.slice.size() < len + simdjson::SIMDJSON_PADDING) impl.slice.resize(len + simdjson::SIMDJSON_PADDING);
+  if (impl.slice.size() < len + simdjson::SIMDJSON_PADDING)
+    impl.slice.resize(len + simdjson::SIMDJSON_PADDING);
   read_exact(impl.fd.get(), impl.slice.data(), sample.offset, len, path_.string());
   return parse(impl.slice.data(), len, sample);
 }
 
 // `data` must be followed by simdjson::SIMDJSON_PADDING readable bytes.
-std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::size_t len, const SampleSlice& sample) {
+std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::size_t len,
+                                                       const SampleSlice& sample) {
   auto& impl = *impl_;
   impl.boxes.clear();
 
@@ -346,7 +372,8 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
   // The DOM of one sample (a few hundred kB at most); simdjson picks the best kernel at run time.
   simdjson::dom::element doc;
   if (auto err = impl.parser.parse(data, len, false).get(doc)) {
-    throw InputError(path_.string(), "sample " + sample.token + " (array at byte " + std::to_string(sample.offset) + ")",
+    throw InputError(path_.string(),
+                     "sample " + sample.token + " (array at byte " + std::to_string(sample.offset) + ")",
                      std::string("malformed JSON: ") + simdjson::error_message(err));
   }
   simdjson::dom::array arr;
@@ -380,7 +407,8 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
         std::string_view name;
         if (v.get_string().get(name)) fail_box(concat("\"", key, "\" must be a string"));
         const auto cls = parse_class(name);
-        if (!cls || (tracking && !is_tracking_class(*cls))) fail_box(concat("unknown class name \"", name, "\""));
+        if (!cls || (tracking && !is_tracking_class(*cls)))
+          fail_box(concat("unknown class name \"", name, "\""));
         box.name = *cls;
         has_name = true;
       } else if (key == score_key) {
@@ -405,15 +433,15 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
       }
       // Other fields (attribute_name, ego_translation, ...) are not needed here.
     }
-    const char* missing = !has_t ? "translation"
-                          : !has_s ? "size"
-                          : !has_r ? "rotation"
-                          : !has_v ? "velocity"
-                          : !has_name ? (tracking ? "tracking_name" : "detection_name")
+    const char* missing = !has_t                      ? "translation"
+                          : !has_s                    ? "size"
+                          : !has_r                    ? "rotation"
+                          : !has_v                    ? "velocity"
+                          : !has_name                 ? (tracking ? "tracking_name" : "detection_name")
                           : (!has_score && !tracking) ? "detection_score"
-                          : (tracking && !has_id) ? "tracking_id"
-                          : (tracking && !has_token) ? "sample_token"
-                                                     : nullptr;
+                          : (tracking && !has_id)     ? "tracking_id"
+                          : (tracking && !has_token)  ? "sample_token"
+                                                      : nullptr;
     if (missing) fail_box(std::string("missing field \"") + missing + "\"");
     for (double s : box.size) {
       if (s < 0) fail_box("negative size");

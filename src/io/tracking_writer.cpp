@@ -13,11 +13,21 @@ void format_box(JsonWriter& json, std::string_view token, const TrackedBox& t) {
   const auto r = std::to_chars(id, id + sizeof id, t.id);
   // CBMOT's field order; compact separators (a tenth fewer bytes to print and copy than json.dump's).
   json.raw("{\"sample_token\":").string(token);
-  json.raw(",\"translation\":[").number(b.translation[0]).raw(',').number(b.translation[1]).raw(',')
+  json.raw(",\"translation\":[")
+      .number(b.translation[0])
+      .raw(',')
+      .number(b.translation[1])
+      .raw(',')
       .number(b.translation[2]);
   json.raw("],\"size\":[").number(b.size[0]).raw(',').number(b.size[1]).raw(',').number(b.size[2]);
-  json.raw("],\"rotation\":[").number(b.rotation[0]).raw(',').number(b.rotation[1]).raw(',')
-      .number(b.rotation[2]).raw(',').number(b.rotation[3]);
+  json.raw("],\"rotation\":[")
+      .number(b.rotation[0])
+      .raw(',')
+      .number(b.rotation[1])
+      .raw(',')
+      .number(b.rotation[2])
+      .raw(',')
+      .number(b.rotation[3]);
   json.raw("],\"velocity\":[").number(b.velocity[0]).raw(',').number(b.velocity[1]);
   json.raw("],\"tracking_id\":\"").raw(std::string_view(id, static_cast<std::size_t>(r.ptr - id)));
   json.raw("\",\"tracking_name\":\"").raw(class_name(b.name)).raw("\",\"tracking_score\":").number(b.score);
@@ -27,7 +37,9 @@ void format_box(JsonWriter& json, std::string_view token, const TrackedBox& t) {
 }  // namespace
 
 TrackingWriter::TrackingWriter(const std::filesystem::path& target, std::size_t max_queued_samples)
-    : file_(target), max_queued_(max_queued_samples == 0 ? 1 : max_queued_samples), thread_([this] { run(); }) {}
+    : file_(target),
+      max_queued_(max_queued_samples == 0 ? 1 : max_queued_samples),
+      thread_([this] { run(); }) {}
 
 TrackingWriter::~TrackingWriter() {
   {

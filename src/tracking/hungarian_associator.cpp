@@ -60,8 +60,10 @@ std::vector<int> solve_assignment(std::span<const double> cost, int rows, int co
   std::vector<int> row_to_col(static_cast<std::size_t>(rows), -1);
   for (int j = 1; j <= m; ++j) {
     if (p[j] == 0) continue;
-    if (transposed) row_to_col[static_cast<std::size_t>(j - 1)] = p[j] - 1;
-    else row_to_col[static_cast<std::size_t>(p[j] - 1)] = j - 1;
+    if (transposed)
+      row_to_col[static_cast<std::size_t>(j - 1)] = p[j] - 1;
+    else
+      row_to_col[static_cast<std::size_t>(p[j] - 1)] = j - 1;
   }
   return row_to_col;
 }
@@ -75,7 +77,8 @@ std::vector<Match> HungarianAssociator::associate(const AssociationProblem& p) {
   double allowed_sum = 0;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < m; ++j) {
-      const float d = center_distance(p.tracks[static_cast<std::size_t>(j)], p.detections[static_cast<std::size_t>(i)]);
+      const float d =
+          center_distance(p.tracks[static_cast<std::size_t>(j)], p.detections[static_cast<std::size_t>(i)]);
       const bool allowed = d <= p.gate;
       cost[static_cast<std::size_t>(i) * m + j] = allowed ? d : -1.0;
       if (allowed) allowed_sum += d;

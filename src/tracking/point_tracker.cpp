@@ -32,7 +32,8 @@ void PointTracker::associate_all() {
     for (std::size_t i = 0; i < candidates_.size(); ++i) {
       if (candidates_[i].box.name == cls) {
         class_dets_.push_back(static_cast<int>(i));
-        det_points_.push_back(back_projected_centre(candidates_[i].ct, candidates_[i].back, config_.backprojection));
+        det_points_.push_back(
+            back_projected_centre(candidates_[i].ct, candidates_[i].back, config_.backprojection));
       }
     }
     if (class_dets_.empty()) continue;
@@ -49,7 +50,8 @@ void PointTracker::associate_all() {
                           class_tracks_[static_cast<std::size_t>(m.track)]});
     }
   }
-  std::sort(matches_.begin(), matches_.end(), [](const Match& a, const Match& b) { return a.detection < b.detection; });
+  std::sort(matches_.begin(), matches_.end(),
+            [](const Match& a, const Match& b) { return a.detection < b.detection; });
 }
 
 const std::vector<TrackOutput>& PointTracker::step(std::span<const Box> detections, double lag) {
@@ -113,11 +115,12 @@ const std::vector<TrackOutput>& PointTracker::step(std::span<const Box> detectio
     if (track_matched_[j]) continue;
     Tracklet t = tracks_[j];
     if (refine) t.box.score -= config_.decay;  // not clipped on a miss, as in CBMOT
-    const bool alive = t.age < config_.max_age &&
-                       (!config_.deletion_threshold || t.box.score > *config_.deletion_threshold);
+    const bool alive =
+        t.age < config_.max_age && (!config_.deletion_threshold || t.box.score > *config_.deletion_threshold);
     if (!alive) continue;
     t.age += 1;
-    t.active = (config_.activation_threshold && t.box.score > *config_.activation_threshold) ? t.active + 1 : 0;
+    t.active =
+        (config_.activation_threshold && t.box.score > *config_.activation_threshold) ? t.active + 1 : 0;
     t.ct = coast(t.ct, t.back);
     next_.push_back(t);
   }
@@ -128,7 +131,8 @@ const std::vector<TrackOutput>& PointTracker::step(std::span<const Box> detectio
 
 void PointTracker::emit() {
   for (const Tracklet& t : tracks_) {
-    if (t.active >= config_.min_hits && config_.output_classes.contains(t.box.name)) out_.push_back({t.box, t.id});
+    if (t.active >= config_.min_hits && config_.output_classes.contains(t.box.name))
+      out_.push_back({t.box, t.id});
   }
 }
 

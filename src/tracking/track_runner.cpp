@@ -14,7 +14,9 @@
 namespace scoretrack::tracking {
 
 FrameLoop::FrameLoop(const TrackerConfig& config, FrameSink sink)
-    : tracker_(config), sink_(std::move(sink)), limit_(static_cast<std::size_t>(config.max_boxes_per_sample)) {}
+    : tracker_(config),
+      sink_(std::move(sink)),
+      limit_(static_cast<std::size_t>(config.max_boxes_per_sample)) {}
 
 void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool found) {
   if (frame.first) {
@@ -43,7 +45,8 @@ void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool 
     written = limited_;
   }
   for (const auto& b : written) {
-    if (b.id >= id_written_.size()) id_written_.resize(std::max<std::size_t>(2 * id_written_.size(), b.id + 1));
+    if (b.id >= id_written_.size())
+      id_written_.resize(std::max<std::size_t>(2 * id_written_.size(), b.id + 1));
     if (!id_written_[b.id]) {
       id_written_[b.id] = true;
       ++stats_.tracks;
@@ -56,8 +59,11 @@ void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool 
 
 std::string output_meta_json(const std::optional<std::string>& detection_meta,
                              const std::map<std::string, bool>& overrides, const std::string& source) {
-  nlohmann::json meta = {{"use_camera", false}, {"use_lidar", true}, {"use_radar", false},
-                         {"use_map", false},    {"use_external", false}};
+  nlohmann::json meta = {{"use_camera", false},
+                         {"use_lidar", true},
+                         {"use_radar", false},
+                         {"use_map", false},
+                         {"use_external", false}};
   if (detection_meta) {
     try {
       meta = nlohmann::json::parse(*detection_meta);
@@ -109,16 +115,21 @@ TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::pat
     }
     return next < frames.size() && frames[next].token == token;
   };
-  visitor.on_parsed = [&](const io::SampleSlice&, std::span<const io::SubmissionBox> parsed) { run_frame(parsed, true); };
+  visitor.on_parsed = [&](const io::SampleSlice&, std::span<const io::SubmissionBox> parsed) {
+    run_frame(parsed, true);
+  };
 
   writer.emplace(output);
-  io::SubmissionReader reader(detections, io::SubmissionReaderOptions{.kind = io::SubmissionKind::detection}, visitor);
+  io::SubmissionReader reader(detections, io::SubmissionReaderOptions{.kind = io::SubmissionKind::detection},
+                              visitor);
   std::size_t extra = 0;
   for (const auto& s : reader.samples()) extra += frame_tokens.count(s.token) ? 0 : 1;
   for (; next < frames.size();) {
     const auto* slice = reader.find(frames[next].token);
-    if (slice) run_frame(reader.read(*slice), true);
-    else run_frame({}, false);
+    if (slice)
+      run_frame(reader.read(*slice), true);
+    else
+      run_frame({}, false);
   }
   TrackRunStats stats = loop.stats();
   stats.extra_samples = extra;

@@ -115,26 +115,36 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
     } else if (key == "max_distance") {
       if (!v.is_object()) bad(source, key, "expected an object {class: metres}");
       for (const auto& [cls, d] : v.items()) {
-        c.max_distance[class_index(class_or_throw(cls, source, key))] = number(d, source, "max_distance." + cls);
+        c.max_distance[class_index(class_or_throw(cls, source, key))] =
+            number(d, source, "max_distance." + cls);
       }
     } else if (key == "association") {
       const auto s = text(v, source, key);
-      if (s == "greedy") c.association = AssociationMethod::greedy;
-      else if (s == "hungarian") c.association = AssociationMethod::hungarian;
-      else bad(source, key, "expected \"greedy\" or \"hungarian\"");
+      if (s == "greedy")
+        c.association = AssociationMethod::greedy;
+      else if (s == "hungarian")
+        c.association = AssociationMethod::hungarian;
+      else
+        bad(source, key, "expected \"greedy\" or \"hungarian\"");
     } else if (key == "sort_by_score") {
       if (!v.is_boolean()) bad(source, key, "expected true or false");
       c.sort_by_score = v.get<bool>();
     } else if (key == "backprojection") {
       const auto s = text(v, source, key);
-      if (s == "centerpoint") c.backprojection = Backprojection::centerpoint;
-      else if (s == "cbmot") c.backprojection = Backprojection::cbmot;
-      else bad(source, key, "expected \"centerpoint\" or \"cbmot\"");
+      if (s == "centerpoint")
+        c.backprojection = Backprojection::centerpoint;
+      else if (s == "cbmot")
+        c.backprojection = Backprojection::cbmot;
+      else
+        bad(source, key, "expected \"centerpoint\" or \"cbmot\"");
     } else if (key == "lifecycle") {
       const auto s = text(v, source, key);
-      if (s == "count") c.lifecycle = Lifecycle::count;
-      else if (s == "score") c.lifecycle = Lifecycle::score;
-      else bad(source, key, "expected \"count\" or \"score\"");
+      if (s == "count")
+        c.lifecycle = Lifecycle::count;
+      else if (s == "score")
+        c.lifecycle = Lifecycle::score;
+      else
+        bad(source, key, "expected \"count\" or \"score\"");
     } else if (key == "score_update") {
       const auto f = parse_score_update(text(v, source, key));
       if (!f) bad(source, key, "expected mul, parallel, add or max");
@@ -179,7 +189,8 @@ nlohmann::json to_json(const TrackerConfig& c) {
   j["output_classes"] = class_list(c.output_classes);
   nlohmann::json gates = nlohmann::json::object();
   for (std::size_t i = 0; i < kNumDetectionClasses; ++i) {
-    if (c.tracked_classes.contains(static_cast<ObjectClass>(i))) gates[std::string(kClassNames[i])] = c.max_distance[i];
+    if (c.tracked_classes.contains(static_cast<ObjectClass>(i)))
+      gates[std::string(kClassNames[i])] = c.max_distance[i];
   }
   j["max_distance"] = gates;
   j["association"] = c.association == AssociationMethod::greedy ? "greedy" : "hungarian";
@@ -205,11 +216,16 @@ void set_parameter(TrackerConfig& c, std::string_view name, std::string_view val
   double d = 0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
   const bool is_number = ec == std::errc() && ptr == s.data() + s.size();
-  if (s == "null" || s == "none") v = nullptr;
-  else if (s == "true" || s == "false") v = (s == "true");
-  else if (is_number && s.find_first_of(".eE") == std::string::npos) v = static_cast<long long>(d);
-  else if (is_number) v = d;
-  else v = s;
+  if (s == "null" || s == "none")
+    v = nullptr;
+  else if (s == "true" || s == "false")
+    v = (s == "true");
+  else if (is_number && s.find_first_of(".eE") == std::string::npos)
+    v = static_cast<long long>(d);
+  else if (is_number)
+    v = d;
+  else
+    v = s;
   nlohmann::json j;
   if (name.starts_with("max_distance.")) {
     j["max_distance"][std::string(name.substr(13))] = v;
@@ -235,7 +251,8 @@ void validate(const TrackerConfig& c) {
     if (!(c.max_distance[i] >= 0) || !std::isfinite(c.max_distance[i])) {
       fail("max_distance." + std::string(kClassNames[i]) + " must be a finite number >= 0");
     }
-    if (c.output_classes.contains(static_cast<ObjectClass>(i)) && !is_tracking_class(static_cast<ObjectClass>(i))) {
+    if (c.output_classes.contains(static_cast<ObjectClass>(i)) &&
+        !is_tracking_class(static_cast<ObjectClass>(i))) {
       fail("output class " + std::string(kClassNames[i]) + " is not a nuScenes tracking class");
     }
   }

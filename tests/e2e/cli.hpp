@@ -24,6 +24,8 @@ inline CommandResult run_shell(const std::string& command_line) {
 }
 
 // Runs scoretrack with the given arguments.
-inline CommandResult run(const std::string& args) { return run_shell(std::string(SCORETRACK_BINARY) + " " + args); }
+inline CommandResult run(const std::string& args) {
+  return run_shell(std::string(SCORETRACK_BINARY) + " " + args);
+}
 
 }  // namespace scoretrack::testing

@@ -10,17 +10,18 @@
 
 namespace {
 
-using scoretrack::testing::read_file;
-using scoretrack::testing::TempDir;
 using scoretrack::testing::CommandResult;
+using scoretrack::testing::read_file;
 using scoretrack::testing::run;
+using scoretrack::testing::TempDir;
 
 std::string box(const char* name, double x, double y, double vx, double vy, double score) {
   char b[512];
-  std::snprintf(b, sizeof b,
-                R"({"sample_token": "x", "translation": [%g, %g, 1], "size": [2, 4, 1.5], "rotation": [1, 0, 0, 0], )"
-                R"("velocity": [%g, %g], "detection_name": "%s", "detection_score": %g, "attribute_name": ""})",
-                x, y, vx, vy, name, score);
+  std::snprintf(
+      b, sizeof b,
+      R"({"sample_token": "x", "translation": [%g, %g, 1], "size": [2, 4, 1.5], "rotation": [1, 0, 0, 0], )"
+      R"("velocity": [%g, %g], "detection_name": "%s", "detection_score": %g, "attribute_name": ""})",
+      x, y, vx, vy, name, score);
   return b;
 }
 
@@ -32,10 +33,11 @@ struct Sequence {
     detections = dir.write(
         "det.json",
         "{\"results\": {\"f0\": [" + box("car", 10, 0, 10, 0, .9) + ", " + box("pedestrian", 0, 5, 0, 1, .6) +
-            "], \"f1\": [" + box("car", 15.2, 0.1, 10, 0, .8) + ", " + box("pedestrian", 0.3, 5.6, 0, 1, .5) + ", " +
-            box("pedestrian", 30, 30, 0, 0, .3) + "], \"f2\": [" + box("pedestrian", 0.1, 6.0, 0, 1, .55) +
-            "], \"f3\": [" + box("car", 25.3, 0, 10, 0, .85) + ", " + box("barrier", 3, 3, 0, 0, .5) + "], \"g0\": [" +
-            box("car", 10, 0, 10, 0, .9) + "]}, \"meta\": {\"use_camera\": false, \"use_lidar\": true, "
+            "], \"f1\": [" + box("car", 15.2, 0.1, 10, 0, .8) + ", " + box("pedestrian", 0.3, 5.6, 0, 1, .5) +
+            ", " + box("pedestrian", 30, 30, 0, 0, .3) + "], \"f2\": [" +
+            box("pedestrian", 0.1, 6.0, 0, 1, .55) + "], \"f3\": [" + box("car", 25.3, 0, 10, 0, .85) + ", " +
+            box("barrier", 3, 3, 0, 0, .5) + "], \"g0\": [" + box("car", 10, 0, 10, 0, .9) +
+            "]}, \"meta\": {\"use_camera\": false, \"use_lidar\": true, "
             "\"use_radar\": false, \"use_map\": false, \"use_external\": false}}");
     frames = dir.write("frames.json", R"({"frames": [
       {"token": "f0", "timestamp": 100.0, "first": true}, {"token": "f1", "timestamp": 100.5, "first": false},
@@ -86,7 +88,7 @@ TEST(TrackCommand, ScorePresetWritesRefinedScores) {
 
 TEST(TrackCommand, DumpConfigPrintsTheEffectiveConfigWithOverrides) {
   const CommandResult r = run("track --config " + std::string(SCORETRACK_SOURCE_DIR) +
-                    "/configs/cbmot-score.json --decay 0.1 --max-distance car=2 --dump-config");
+                              "/configs/cbmot-score.json --decay 0.1 --max-distance car=2 --dump-config");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_DOUBLE_EQ(j["decay"].get<double>(), 0.1);
@@ -111,7 +113,8 @@ TEST(TrackCommand, BadInputFailsWithFileAndPlaceAndLeavesNoOutput) {
   };
   for (const auto& c : cases) {
     const auto det = s.dir.write("bad.json", c.content);
-    const CommandResult r = run("track --detections " + det.string() + " --frames " + s.frames.string() + " --output " + out.string());
+    const CommandResult r = run("track --detections " + det.string() + " --frames " + s.frames.string() +
+                                " --output " + out.string());
     EXPECT_NE(r.exit_code, 0) << c.content;
     EXPECT_NE(r.output.find("bad.json"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
@@ -126,8 +129,8 @@ TEST(TrackCommand, ExtraSamplesCanBeIgnoredOnRequest) {
   Sequence s;
   const auto det = s.dir.write("extra.json", R"({"results": {"f0": [], "zz": []}})");
   const auto out = (s.dir.path() / "t.json").string();
-  const CommandResult r = run("track --ignore-extra-samples --detections " + det.string() + " --frames " + s.frames.string() +
-                    " --output " + out);
+  const CommandResult r = run("track --ignore-extra-samples --detections " + det.string() + " --frames " +
+                              s.frames.string() + " --output " + out);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("1 samples of"), std::string::npos) << r.output;
 }

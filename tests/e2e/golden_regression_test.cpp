@@ -21,7 +21,9 @@ const std::string kSource = SCORETRACK_SOURCE_DIR;
 const std::string kData = kSource + "/data_samples";
 const std::string kGolden = kSource + "/tests/e2e/golden";
 
-bool updating() { return std::getenv("SCORETRACK_UPDATE_GOLDENS") != nullptr; }
+bool updating() {
+  return std::getenv("SCORETRACK_UPDATE_GOLDENS") != nullptr;
+}
 
 std::string sha256(const std::string& path) {
   const auto r = scoretrack::testing::run_shell("sha256sum " + path);
@@ -42,7 +44,8 @@ nlohmann::json track_and_evaluate(const TempDir& dir, const std::string& preset)
   EXPECT_EQ(e.exit_code, 0) << e.output;
   // The devkit writes undefined metrics as the bare token NaN, which is not JSON: read it as null.
   std::string text = read_file(eval_dir + "/metrics_summary.json");
-  for (std::size_t at = text.find("NaN"); at != std::string::npos; at = text.find("NaN", at)) text.replace(at, 3, "null");
+  for (std::size_t at = text.find("NaN"); at != std::string::npos; at = text.find("NaN", at))
+    text.replace(at, 3, "null");
   auto summary = nlohmann::json::parse(text);
   summary["tracks_sha256"] = sha256(tracks);
   return summary;
@@ -68,8 +71,8 @@ TEST_P(GoldenRegression, TrackingOutputAndMetricsEqualTheGoldens) {
   const auto summary = track_and_evaluate(dir, preset);
   const auto golden_path = kGolden + "/" + preset + ".json";
   nlohmann::json keep = {{"tracks_sha256", summary["tracks_sha256"]}};
-  for (const char* k : {"amota", "amotp", "recall", "motar", "gt", "mota", "motp", "mt", "ml", "faf", "tp", "fp",
-                        "fn", "ids", "frag", "tid", "lgd", "label_metrics"}) {
+  for (const char* k : {"amota", "amotp", "recall", "motar", "gt", "mota", "motp", "mt", "ml", "faf", "tp",
+                        "fp", "fn", "ids", "frag", "tid", "lgd", "label_metrics"}) {
     if (summary.contains(k)) keep[k] = summary[k];
   }
   if (updating()) {
@@ -81,7 +84,8 @@ TEST_P(GoldenRegression, TrackingOutputAndMetricsEqualTheGoldens) {
   expect_same_numbers(summary, golden, preset);
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, GoldenRegression, ::testing::Values("centerpoint", "cbmot-count", "cbmot-score"),
+INSTANTIATE_TEST_SUITE_P(Presets, GoldenRegression,
+                         ::testing::Values("centerpoint", "cbmot-count", "cbmot-score"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n) c = c == '-' ? '_' : c;

@@ -22,8 +22,8 @@ std::string error_of(const std::string& content) {
 
 TEST(FramesMeta, ReadsCenterPointFrameList) {
   TempDir dir;
-  const auto frames = read_frames_meta(dir.write(
-      "f.json", R"({"frames": [{"token": "a", "timestamp": 1533151603.54759, "first": true},
+  const auto frames = read_frames_meta(
+      dir.write("f.json", R"({"frames": [{"token": "a", "timestamp": 1533151603.54759, "first": true},
                                {"token": "b", "timestamp": 1533151604.04759, "first": false},
                                {"token": "c", "timestamp": 10.0, "first": true}]})"));
   ASSERT_EQ(frames.size(), 3u);
@@ -36,23 +36,31 @@ TEST(FramesMeta, RejectsBadFrameLists) {
   EXPECT_NE(error_of("").find("empty file"), std::string::npos);
   EXPECT_NE(error_of("{").find("malformed JSON"), std::string::npos);
   EXPECT_NE(error_of(R"({"frames": []})").find("no frames"), std::string::npos);
-  EXPECT_NE(error_of(R"({"frames": [{"token": "a", "timestamp": 1, "first": false}]})").find("must start a scene"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"frames": [{"token": "a", "timestamp": 2, "first": true}, {"token": "b", "timestamp": 2, "first": false}]})")
-                .find("frame 1 (token b): timestamp does not increase"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"frames": [{"token": "a", "timestamp": 1, "first": true}, {"token": "a", "timestamp": 2, "first": false}]})")
-                .find("duplicate sample token"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"frames": [{"token": "a", "timestamp": "1", "first": true}]})").find("\"timestamp\""),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(R"({"frames": [{"token": "a", "timestamp": 1, "first": false}]})").find("must start a scene"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(
+          R"({"frames": [{"token": "a", "timestamp": 2, "first": true}, {"token": "b", "timestamp": 2, "first": false}]})")
+          .find("frame 1 (token b): timestamp does not increase"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(
+          R"({"frames": [{"token": "a", "timestamp": 1, "first": true}, {"token": "a", "timestamp": 2, "first": false}]})")
+          .find("duplicate sample token"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(R"({"frames": [{"token": "a", "timestamp": "1", "first": true}]})").find("\"timestamp\""),
+      std::string::npos);
 }
 
 // A two-scene database whose sample table lists samples out of order.
 void write_tables(const TempDir& dir, const std::string& scene_b_last = "b2") {
   dir.write("v1.0-mini/scene.json", R"([
     {"token": "SA", "name": "scene-0103", "first_sample_token": "a1", "last_sample_token": "a3", "nbr_samples": 3, "log_token": "", "description": ""},
-    {"token": "SB", "name": "scene-0916", "first_sample_token": "b1", "last_sample_token": ")" + scene_b_last + R"(", "nbr_samples": 2, "log_token": "", "description": ""}])");
+    {"token": "SB", "name": "scene-0916", "first_sample_token": "b1", "last_sample_token": ")" +
+                                        scene_b_last +
+                                        R"(", "nbr_samples": 2, "log_token": "", "description": ""}])");
   dir.write("v1.0-mini/sample.json", R"([
     {"token": "a3", "timestamp": 3000000, "scene_token": "SA", "prev": "a2", "next": ""},
     {"token": "b1", "timestamp": 9000000, "scene_token": "SB", "prev": "", "next": "b2"},
@@ -80,8 +88,12 @@ TEST(FramesFromTables, RejectsBrokenChainsAndMissingTables) {
   EXPECT_THROW(frames_from_tables(dir.path(), "v1.0-mini", {"scene-0916"}), InputError);
   EXPECT_THROW(frames_from_tables(dir.path(), "v1.0-mini", {"scene-9999"}), InputError);
   // A split only selects the scenes present, but must select at least one.
-  EXPECT_EQ(frames_from_tables(dir.path(), "v1.0-mini", {"scene-9999", "scene-0103"}, SceneSelection::present_only).size(), 3u);
-  EXPECT_THROW(frames_from_tables(dir.path(), "v1.0-mini", {"scene-9999"}, SceneSelection::present_only), InputError);
+  EXPECT_EQ(
+      frames_from_tables(dir.path(), "v1.0-mini", {"scene-9999", "scene-0103"}, SceneSelection::present_only)
+          .size(),
+      3u);
+  EXPECT_THROW(frames_from_tables(dir.path(), "v1.0-mini", {"scene-9999"}, SceneSelection::present_only),
+               InputError);
   EXPECT_THROW(frames_from_tables(dir.path(), "v1.0-trainval", {"scene-0916"}), InputError);
 }
 

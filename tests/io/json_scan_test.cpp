@@ -23,7 +23,8 @@ std::size_t find_end(const std::string& text, std::size_t chunk) {
 TEST(ValueEndFinder, FindsTheMatchingBracketIgnoringBracketsInStrings) {
   const std::string v = R"([{"a": "]]}", "b": [1, 2, {"c": "\"]"}]}, "x\\"] tail)";
   const std::size_t expected = v.find(" tail");
-  for (std::size_t chunk : {1u, 2u, 3u, 7u, 15u, 16u, 17u, 31u, 1000u}) EXPECT_EQ(find_end(v, chunk), expected) << chunk;
+  for (std::size_t chunk : {1u, 2u, 3u, 7u, 15u, 16u, 17u, 31u, 1000u})
+    EXPECT_EQ(find_end(v, chunk), expected) << chunk;
 }
 
 TEST(ValueEndFinder, ReportsAnUnfinishedValue) {
@@ -73,20 +74,26 @@ TEST(ValueEndFinder, AgreesWithAByteByByteReferenceForAnyChunking) {
       for (std::size_t i = 0; i < v.size(); ++i) {
         const char c = v[i];
         if (in_str) {
-          if (esc) esc = false;
-          else if (c == '\\') esc = true;
-          else if (c == '"') in_str = false;
+          if (esc)
+            esc = false;
+          else if (c == '\\')
+            esc = true;
+          else if (c == '"')
+            in_str = false;
           continue;
         }
-        if (c == '"') in_str = true;
-        else if (c == '[' || c == '{') ++d;
+        if (c == '"')
+          in_str = true;
+        else if (c == '[' || c == '{')
+          ++d;
         else if ((c == ']' || c == '}') && --d == 0) {
           expected = i + 1;
           break;
         }
       }
     }
-    for (std::size_t chunk : {1u, 5u, 16u, 33u, 4096u}) ASSERT_EQ(find_end(v, chunk), expected) << v << " chunk " << chunk;
+    for (std::size_t chunk : {1u, 5u, 16u, 33u, 4096u})
+      ASSERT_EQ(find_end(v, chunk), expected) << v << " chunk " << chunk;
   }
 }
 

@@ -12,7 +12,14 @@ namespace {
 TEST(JsonWriter, NumbersRoundTripAndStringsAreEscaped) {
   std::string out;
   JsonWriter w([&](std::string_view s) { out.append(s); }, 16);
-  w.raw('[').number(0.1).raw(',').number(1533151603.54759).raw(',').integer(-42).raw(',').string("a\"b\\c\n\x01");
+  w.raw('[')
+      .number(0.1)
+      .raw(',')
+      .number(1533151603.54759)
+      .raw(',')
+      .integer(-42)
+      .raw(',')
+      .string("a\"b\\c\n\x01");
   w.raw(',').string("0123456789abcdef0123456789abcdef").raw(',').boolean(true).raw(']');
   w.flush();
   const auto j = nlohmann::json::parse(out);
@@ -27,7 +34,11 @@ TEST(JsonWriter, NumbersRoundTripAndStringsAreEscaped) {
 TEST(JsonWriter, NonFiniteNumbersAreWrittenAsPythonDoes) {
   std::string out;
   JsonWriter w([&](std::string_view s) { out.append(s); });
-  w.number(std::nan("")).raw(' ').number(std::numeric_limits<double>::infinity()).raw(' ').number(-std::numeric_limits<double>::infinity());
+  w.number(std::nan(""))
+      .raw(' ')
+      .number(std::numeric_limits<double>::infinity())
+      .raw(' ')
+      .number(-std::numeric_limits<double>::infinity());
   w.flush();
   EXPECT_EQ(out, "NaN Infinity -Infinity");
 }

@@ -28,13 +28,20 @@ std::string digest(std::vector<std::string> names) {
 }
 
 TEST(Splits, OfficialSceneListsMatchTheDevkitDigests) {
-  EXPECT_EQ(digest(*official_split_scenes("val")), "d93d05f110816360b4e7cd7f413241e3ef0de90d47adc2987becaf4a230d4359");
-  EXPECT_EQ(digest(*official_split_scenes("test")), "ceb6c4a825ec001be4ca21870a299e29aed837116c7cbb9cdddcdecb38b09350");
-  EXPECT_EQ(digest(*official_split_scenes("mini_train")), "5d1e1bf79cb121654747b103c83020d4f7637cdc4f602d74959b0a35cf4c4184");
-  EXPECT_EQ(digest(*official_split_scenes("mini_val")), "ea8a8f3cdf6efc5e21a51581da322529afbdfe2918a8c8cf3187dde4726621a7");
-  EXPECT_EQ(digest(*official_split_scenes("train_detect")), "baa79af3ccc828e35cfb6e16e999a518c704290c7291349592974f4543580fc2");
-  EXPECT_EQ(digest(*official_split_scenes("train_track")), "f36fe6cd15f54ebddbcf48c0174b17379bed31014ffb8b3832e87e4887fac87c");
-  EXPECT_EQ(digest(*official_split_scenes("train")), "80e7f1b38e4973cc7531ab7df4a37a86b98b5140dcaf1c7600df7db553357314");
+  EXPECT_EQ(digest(*official_split_scenes("val")),
+            "d93d05f110816360b4e7cd7f413241e3ef0de90d47adc2987becaf4a230d4359");
+  EXPECT_EQ(digest(*official_split_scenes("test")),
+            "ceb6c4a825ec001be4ca21870a299e29aed837116c7cbb9cdddcdecb38b09350");
+  EXPECT_EQ(digest(*official_split_scenes("mini_train")),
+            "5d1e1bf79cb121654747b103c83020d4f7637cdc4f602d74959b0a35cf4c4184");
+  EXPECT_EQ(digest(*official_split_scenes("mini_val")),
+            "ea8a8f3cdf6efc5e21a51581da322529afbdfe2918a8c8cf3187dde4726621a7");
+  EXPECT_EQ(digest(*official_split_scenes("train_detect")),
+            "baa79af3ccc828e35cfb6e16e999a518c704290c7291349592974f4543580fc2");
+  EXPECT_EQ(digest(*official_split_scenes("train_track")),
+            "f36fe6cd15f54ebddbcf48c0174b17379bed31014ffb8b3832e87e4887fac87c");
+  EXPECT_EQ(digest(*official_split_scenes("train")),
+            "80e7f1b38e4973cc7531ab7df4a37a86b98b5140dcaf1c7600df7db553357314");
 }
 
 TEST(Splits, TrainValAndTestCoverOneThousandDistinctScenes) {

@@ -87,8 +87,10 @@ TEST(SubmissionReader, RejectsEachKindOfBadBox) {
   EXPECT_NE(error_of(file_with(det("", "plane"))).find("unknown class name \"plane\""), std::string::npos);
   EXPECT_NE(error_of(file_with(det(R"(, "translation": [1, 2])"))).find("3 elements"), std::string::npos);
   EXPECT_NE(error_of(file_with(det(R"(, "translation": [1, "2", 3])"))).find("numbers"), std::string::npos);
-  EXPECT_NE(error_of(file_with(det(R"(, "detection_score": "high")"))).find("detection_score"), std::string::npos);
-  EXPECT_NE(error_of(file_with(R"({"translation": [1, 2, 3]})")).find("missing field \"size\""), std::string::npos);
+  EXPECT_NE(error_of(file_with(det(R"(, "detection_score": "high")"))).find("detection_score"),
+            std::string::npos);
+  EXPECT_NE(error_of(file_with(R"({"translation": [1, 2, 3]})")).find("missing field \"size\""),
+            std::string::npos);
   EXPECT_NE(error_of(file_with(R"([1, 2])")).find("JSON object"), std::string::npos);
   EXPECT_NE(error_of(file_with(det(R"(, "velocity": [NaN, 0])"))).find("malformed JSON"), std::string::npos);
   EXPECT_NE(error_of(file_with(det(R"(, "velocity": [1e999, 0])"))).find("sample s1"), std::string::npos);
@@ -98,7 +100,8 @@ TEST(SubmissionReader, RejectsBadFileStructureWithAByteOffset) {
   EXPECT_NE(error_of("").find("empty file"), std::string::npos);
   EXPECT_NE(error_of("   \n").find("empty file"), std::string::npos);
   EXPECT_NE(error_of(R"({"meta": {}})").find("no \"results\""), std::string::npos);
-  EXPECT_NE(error_of(R"({"results": {"s1": [], "s1": []}})").find("duplicate sample token s1"), std::string::npos);
+  EXPECT_NE(error_of(R"({"results": {"s1": [], "s1": []}})").find("duplicate sample token s1"),
+            std::string::npos);
   const auto truncated = error_of(R"({"results": {"s1": [{"a": 1}, )");
   EXPECT_NE(truncated.find("unexpected end of file"), std::string::npos) << truncated;
   EXPECT_NE(truncated.find("byte"), std::string::npos) << truncated;
@@ -111,16 +114,18 @@ TEST(SubmissionReader, RejectsBadFileStructureWithAByteOffset) {
 
 TEST(SubmissionReader, TrackingKindReadsIdsAndOnlyTrackingClasses) {
   TempDir dir;
-  const std::string box = R"({"sample_token": "s1", "translation": [1, 2, 3], "size": [1, 1, 1], "rotation": [1, 0, 0, 0], )"
-                          R"("velocity": [0, 0], "tracking_id": "7", "tracking_name": "car", "tracking_score": 0.5})";
+  const std::string box =
+      R"({"sample_token": "s1", "translation": [1, 2, 3], "size": [1, 1, 1], "rotation": [1, 0, 0, 0], )"
+      R"("velocity": [0, 0], "tracking_id": "7", "tracking_name": "car", "tracking_score": 0.5})";
   const auto path = dir.write("t.json", file_with(box));
   SubmissionReader r(path, {.kind = SubmissionKind::tracking});
   const auto b = r.read(r.samples()[0]);
   ASSERT_EQ(b.size(), 1u);
   EXPECT_EQ(b[0].tracking_id, "7");
-  const auto bad = dir.write("b.json", file_with(R"({"sample_token": "s1", "translation": [1, 2, 3], "size": [1, 1, 1], )"
-                                                 R"("rotation": [1, 0, 0, 0], "velocity": [0, 0], "tracking_id": "7", )"
-                                                 R"("tracking_name": "barrier", "tracking_score": 0.5})"));
+  const auto bad =
+      dir.write("b.json", file_with(R"({"sample_token": "s1", "translation": [1, 2, 3], "size": [1, 1, 1], )"
+                                    R"("rotation": [1, 0, 0, 0], "velocity": [0, 0], "tracking_id": "7", )"
+                                    R"("tracking_name": "barrier", "tracking_score": 0.5})"));
   SubmissionReader rb(bad, {.kind = SubmissionKind::tracking});
   EXPECT_THROW(rb.read(rb.samples()[0]), InputError);
 }
@@ -132,8 +137,8 @@ TEST(SubmissionReader, TrackingKindReadsOptionalNumPtsTruncatedLikePythonInt) {
            R"("velocity": [0, 0], "tracking_id": "7", "tracking_name": "car", "tracking_score": 0.5)" +
            extra + "}";
   };
-  const auto path = dir.write("t.json", file_with(box("") + "," + box(R"(, "num_pts": 0)") + "," +
-                                                   box(R"(, "num_pts": 12.9)")));
+  const auto path = dir.write(
+      "t.json", file_with(box("") + "," + box(R"(, "num_pts": 0)") + "," + box(R"(, "num_pts": 12.9)")));
   SubmissionReader r(path, {.kind = SubmissionKind::tracking});
   const auto b = r.read(r.samples()[0]);
   ASSERT_EQ(b.size(), 3u);

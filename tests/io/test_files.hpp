@@ -12,7 +12,8 @@ class TempDir {
   TempDir() {
     const auto base = std::filesystem::temp_directory_path();
     for (int attempt = 0;; ++attempt) {
-      path_ = base / ("scoretrack-test-" + std::to_string(std::random_device{}()) + "-" + std::to_string(attempt));
+      path_ = base /
+              ("scoretrack-test-" + std::to_string(std::random_device{}()) + "-" + std::to_string(attempt));
       if (std::filesystem::create_directory(path_)) break;
     }
   }

@@ -56,12 +56,14 @@ TEST(GreedyAssociator, GridSearchGivesExactlyTheFullScanResult) {
     for (int i = 0; i < n; ++i) dets.push_back({coord(), coord()});
     for (int j = 0; j < m; ++j) tracks.push_back({coord(), coord()});
     const float gate = static_cast<float>(std::round(rng.uniform(0.0, 5.0) * 4) / 4);
-    ASSERT_EQ(pairs(full.associate({dets, tracks, gate})), pairs(grid.associate({dets, tracks, gate}))) << trial;
+    ASSERT_EQ(pairs(full.associate({dets, tracks, gate})), pairs(grid.associate({dets, tracks, gate})))
+        << trial;
   }
 }
 
 // Brute force over all partial matchings: most allowed pairs first, then smallest total distance.
-std::pair<int, double> brute_force(const std::vector<Point2f>& dets, const std::vector<Point2f>& tracks, float gate) {
+std::pair<int, double> brute_force(const std::vector<Point2f>& dets, const std::vector<Point2f>& tracks,
+                                   float gate) {
   std::pair<int, double> best{0, 0.0};
   std::vector<int> assign(dets.size(), -1);
   std::vector<char> used(tracks.size(), 0);

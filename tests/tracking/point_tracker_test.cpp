@@ -40,7 +40,8 @@ TEST(PointTracker, ReproducesCenterPointWorkedExample) {
                                    box(pedestrian, 30, 30, 0, 0, .3)},
                        0.5)),
             (std::vector<std::uint64_t>{1, 2, 3}));
-  EXPECT_EQ(ids(t.step(std::vector{box(pedestrian, 0.1, 6.0, 0, 1, .55)}, 0.5)), (std::vector<std::uint64_t>{2}));
+  EXPECT_EQ(ids(t.step(std::vector{box(pedestrian, 0.1, 6.0, 0, 1, .55)}, 0.5)),
+            (std::vector<std::uint64_t>{2}));
   const Tracklet* car_track = find_track(t, 1);
   ASSERT_NE(car_track, nullptr);
   EXPECT_DOUBLE_EQ(car_track->ct[0], 20.2);  // coasted forward by its velocity
@@ -53,7 +54,7 @@ TEST(PointTracker, ReproducesCenterPointWorkedExample) {
 }
 
 struct Row {
-  std::optional<ScoreUpdate> update;  // nullopt: count lifecycle with max_age 3
+  std::optional<ScoreUpdate> update;          // nullopt: count lifecycle with max_age 3
   std::vector<std::optional<double>> scores;  // per frame; nullopt = deleted
   std::vector<bool> written;
 };
@@ -67,8 +68,8 @@ TEST_P(CbmotWorkedExample, ScoresAndWrittenFramesMatchTheReference) {
   TrackerConfig c = *preset(row.update ? "cbmot-score" : "cbmot-count");
   if (row.update) c.score_update = *row.update;
   PointTracker t(c);
-  const std::optional<double> car_scores[] = {0.6, 0.5, std::nullopt, 0.3, std::nullopt,
-                                              std::nullopt, std::nullopt, std::nullopt};
+  const std::optional<double> car_scores[] = {0.6,          0.5,          std::nullopt, 0.3,
+                                              std::nullopt, std::nullopt, std::nullopt, std::nullopt};
   for (std::size_t f = 0; f < 8; ++f) {
     std::vector<Box> dets{box(ObjectClass::barrier, 100, 100, 0, 0, 0.5)};
     if (car_scores[f]) dets.push_back(box(ObjectClass::car, 0, 0, 0, 0, *car_scores[f]));
@@ -96,27 +97,29 @@ TEST_P(CbmotWorkedExample, ScoresAndWrittenFramesMatchTheReference) {
 }
 
 constexpr auto kNone = std::nullopt;
-INSTANTIATE_TEST_SUITE_P(
-    Tracker, CbmotWorkedExample,
-    ::testing::Values(
-        Row{ScoreUpdate::multiplication,
-            {0.6, 0.7, 0.5, 0.51, 0.31, 0.11, kNone, kNone},
-            {true, true, false, true, false, false, false, false}},
-        Row{ScoreUpdate::parallel_addition,
-            {0.6, 0.727273, 0.527273, 0.656954, 0.456954, 0.256954, 0.056954, kNone},
-            {true, true, false, true, false, false, false, false}},
-        Row{ScoreUpdate::addition,
-            {0.6, 0.9, 0.7, 0.8, 0.6, 0.4, 0.2, kNone},
-            {true, true, false, true, false, false, false, false}},
-        Row{ScoreUpdate::max, {0.6, 0.5, 0.3, 0.3, 0.1, kNone, kNone, kNone},
-            {true, true, false, true, false, false, false, false}},
-        Row{std::nullopt, {0.6, 0.5, 0.5, 0.3, 0.3, 0.3, kNone, kNone},
-            {true, true, false, true, false, false, false, false}}));
+INSTANTIATE_TEST_SUITE_P(Tracker, CbmotWorkedExample,
+                         ::testing::Values(Row{ScoreUpdate::multiplication,
+                                               {0.6, 0.7, 0.5, 0.51, 0.31, 0.11, kNone, kNone},
+                                               {true, true, false, true, false, false, false, false}},
+                                           Row{ScoreUpdate::parallel_addition,
+                                               {0.6, 0.727273, 0.527273, 0.656954, 0.456954, 0.256954,
+                                                0.056954, kNone},
+                                               {true, true, false, true, false, false, false, false}},
+                                           Row{ScoreUpdate::addition,
+                                               {0.6, 0.9, 0.7, 0.8, 0.6, 0.4, 0.2, kNone},
+                                               {true, true, false, true, false, false, false, false}},
+                                           Row{ScoreUpdate::max,
+                                               {0.6, 0.5, 0.3, 0.3, 0.1, kNone, kNone, kNone},
+                                               {true, true, false, true, false, false, false, false}},
+                                           Row{std::nullopt,
+                                               {0.6, 0.5, 0.5, 0.3, 0.3, 0.3, kNone, kNone},
+                                               {true, true, false, true, false, false, false, false}}));
 
 // Number of consecutive misses a lone tracklet with `score` survives under decay 0.2.
 int misses_survived(double score) {
   PointTracker t(*preset("cbmot-score"));
-  t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, score), box(ObjectClass::barrier, 90, 90, 0, 0, 1.0)}, 0);
+  t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, score), box(ObjectClass::barrier, 90, 90, 0, 0, 1.0)},
+         0);
   int misses = 0;
   for (;;) {
     t.step(std::vector{box(ObjectClass::barrier, 90, 90, 0, 0, 1.0)}, 0.5);
@@ -140,7 +143,8 @@ TEST(ScoreLifecycle, MatchDecaysTrackletScoreBeforeFusingAndClipsAtZero) {
   c.deletion_threshold = -1.0;  // keep the tracklet alive while its score goes negative
   PointTracker t(c);
   t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.2)}, 0);
-  t.step(std::vector{box(ObjectClass::barrier, 90, 90, 0, 0, 1.0)}, 0.5);  // miss: 0.2 - 0.3 = -0.1 (unclipped)
+  t.step(std::vector{box(ObjectClass::barrier, 90, 90, 0, 0, 1.0)},
+         0.5);  // miss: 0.2 - 0.3 = -0.1 (unclipped)
   EXPECT_NEAR(find_track(t, 1)->box.score, -0.1, 1e-12);
   const auto& out = t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.4)}, 0.5);
   ASSERT_EQ(out.size(), 1u);
@@ -158,7 +162,7 @@ TEST(ScoreLifecycle, ActivationThresholdWritesCoastingTrackletsWithTheirLastBox)
   ASSERT_EQ(out.size(), 1u);  // 0.9 - 0.2 = 0.7 > 0.5: written while coasting
   EXPECT_NEAR(out[0].box.score, 0.7, 1e-12);
   EXPECT_DOUBLE_EQ(out[0].box.translation[0], 1.0);  // the box written is not moved
-  EXPECT_DOUBLE_EQ(find_track(t, 1)->ct[0], 1.0);  // lag 0 in its birth frame: no motion offset
+  EXPECT_DOUBLE_EQ(find_track(t, 1)->ct[0], 1.0);    // lag 0 in its birth frame: no motion offset
   const auto& out2 = t.step(std::vector{box(ObjectClass::barrier, 90, 90, 0, 0, 1.0)}, 0.5);
   EXPECT_TRUE(out2.empty());  // 0.5 is not > 0.5
 }
@@ -170,9 +174,10 @@ TEST(ScoreLifecycle, DetectionThresholdOnlyGovernsNewbornsAfterTheFirstFrame) {
   // Tracklets born while there are no tracklets are active regardless of the detection threshold.
   EXPECT_EQ(t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.3)}, 0).size(), 1u);
   // Later newborns need score > detection threshold to be written.
-  const auto& out = t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.3), box(ObjectClass::car, 50, 0, 0, 0, 0.3),
-                                       box(ObjectClass::car, 80, 0, 0, 0, 0.6)},
-                           0.5);
+  const auto& out =
+      t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.3), box(ObjectClass::car, 50, 0, 0, 0, 0.3),
+                         box(ObjectClass::car, 80, 0, 0, 0, 0.6)},
+             0.5);
   EXPECT_EQ(ids(out), (std::vector<std::uint64_t>{1, 3}));
 }
 
@@ -180,11 +185,16 @@ TEST(ScoreLifecycle, MinHitsDelaysWritingExceptForFirstFrameTracklets) {
   TrackerConfig c = *preset("cbmot-count");
   c.min_hits = 2;
   PointTracker t(c);
-  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5)}, 0)), (std::vector<std::uint64_t>{1}));
-  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5), box(ObjectClass::car, 40, 0, 0, 0, 0.5)}, 0.5)),
+  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5)}, 0)),
             (std::vector<std::uint64_t>{1}));
-  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5), box(ObjectClass::car, 40, 0, 0, 0, 0.5)}, 0.5)),
-            (std::vector<std::uint64_t>{1, 2}));
+  EXPECT_EQ(
+      ids(t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5), box(ObjectClass::car, 40, 0, 0, 0, 0.5)},
+                 0.5)),
+      (std::vector<std::uint64_t>{1}));
+  EXPECT_EQ(
+      ids(t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5), box(ObjectClass::car, 40, 0, 0, 0, 0.5)},
+                 0.5)),
+      (std::vector<std::uint64_t>{1, 2}));
 }
 
 TEST(PointTracker, EmptyFrameEndsEveryTracklet) {
@@ -192,7 +202,8 @@ TEST(PointTracker, EmptyFrameEndsEveryTracklet) {
   t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5)}, 0);
   t.step(std::vector<Box>{}, 0.5);
   EXPECT_TRUE(t.tracklets().empty());
-  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5)}, 0.5)), (std::vector<std::uint64_t>{2}));
+  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5)}, 0.5)),
+            (std::vector<std::uint64_t>{2}));
 }
 
 TEST(PointTracker, FrameWithOnlyUntrackedClassesLetsTrackletsCoast) {
@@ -200,24 +211,28 @@ TEST(PointTracker, FrameWithOnlyUntrackedClassesLetsTrackletsCoast) {
   t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5)}, 0);
   EXPECT_TRUE(t.step(std::vector{box(ObjectClass::barrier, 5, 5, 0, 0, 0.5)}, 0.5).empty());
   EXPECT_EQ(t.tracklets().size(), 1u);
-  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5)}, 0.5)), (std::vector<std::uint64_t>{1}));
+  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5)}, 0.5)),
+            (std::vector<std::uint64_t>{1}));
 }
 
 TEST(PointTracker, DetectionsOnlyMatchTrackletsOfTheirClass) {
   PointTracker t(*preset("centerpoint"));
   t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5)}, 0);
-  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::truck, 0, 0, 0, 0, 0.5)}, 0.5)), (std::vector<std::uint64_t>{2}));
+  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::truck, 0, 0, 0, 0, 0.5)}, 0.5)),
+            (std::vector<std::uint64_t>{2}));
 }
 
 TEST(PointTracker, VelocityCompensationMovesTheDetectionBackByVelocityTimesLag) {
   PointTracker t(*preset("centerpoint"));  // car gate 4 m
   t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5)}, 0);
   // 10 m away, but moving at 20 m/s for 0.5 s: back-projected onto the tracklet.
-  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 10, 0, 20, 0, 0.5)}, 0.5)), (std::vector<std::uint64_t>{1}));
+  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 10, 0, 20, 0, 0.5)}, 0.5)),
+            (std::vector<std::uint64_t>{1}));
   // Without the velocity it would be a new track.
   PointTracker u(*preset("centerpoint"));
   u.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5)}, 0);
-  EXPECT_EQ(ids(u.step(std::vector{box(ObjectClass::car, 10, 0, 0, 0, 0.5)}, 0.5)), (std::vector<std::uint64_t>{2}));
+  EXPECT_EQ(ids(u.step(std::vector{box(ObjectClass::car, 10, 0, 0, 0, 0.5)}, 0.5)),
+            (std::vector<std::uint64_t>{2}));
 }
 
 TEST(PointTracker, GateIsInclusive) {
@@ -225,8 +240,10 @@ TEST(PointTracker, GateIsInclusive) {
   c.max_distance[class_index(ObjectClass::car)] = 2.0;
   PointTracker t(c);
   t.step(std::vector{box(ObjectClass::car, 0, 0, 0, 0, 0.5)}, 0);
-  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 2.0, 0, 0, 0, 0.5)}, 0.5)), (std::vector<std::uint64_t>{1}));
-  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 4.001, 0, 0, 0, 0.5)}, 0.5)), (std::vector<std::uint64_t>{2}));
+  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 2.0, 0, 0, 0, 0.5)}, 0.5)),
+            (std::vector<std::uint64_t>{1}));
+  EXPECT_EQ(ids(t.step(std::vector{box(ObjectClass::car, 4.001, 0, 0, 0, 0.5)}, 0.5)),
+            (std::vector<std::uint64_t>{2}));
 }
 
 }  // namespace

@@ -66,7 +66,8 @@ TEST(TrackerConfig, SetParameterOverridesOneValue) {
 }
 
 TEST(TrackerConfig, PresetKeyIsAppliedFirstThenOverridden) {
-  const auto c = apply_config_json({}, nlohmann::json::parse(R"({"preset": "cbmot-score", "decay": 0.1})"), "x");
+  const auto c =
+      apply_config_json({}, nlohmann::json::parse(R"({"preset": "cbmot-score", "decay": 0.1})"), "x");
   EXPECT_EQ(c.max_age, 40);
   EXPECT_DOUBLE_EQ(c.decay, 0.1);
 }

@@ -25,12 +25,18 @@ inline constexpr std::size_t kNumDetectionClasses = 10;
 inline constexpr std::size_t kNumTrackingClasses = 7;
 
 inline constexpr std::array<std::string_view, kNumDetectionClasses> kClassNames = {
-    "bicycle", "bus",   "car",  "motorcycle", "pedestrian", "trailer", "truck", "construction_vehicle",
+    "bicycle", "bus",         "car", "motorcycle", "pedestrian", "trailer", "truck", "construction_vehicle",
     "barrier", "traffic_cone"};
 
-constexpr std::string_view class_name(ObjectClass c) { return kClassNames[static_cast<std::size_t>(c)]; }
-constexpr std::size_t class_index(ObjectClass c) { return static_cast<std::size_t>(c); }
-constexpr bool is_tracking_class(ObjectClass c) { return class_index(c) < kNumTrackingClasses; }
+constexpr std::string_view class_name(ObjectClass c) {
+  return kClassNames[static_cast<std::size_t>(c)];
+}
+constexpr std::size_t class_index(ObjectClass c) {
+  return static_cast<std::size_t>(c);
+}
+constexpr bool is_tracking_class(ObjectClass c) {
+  return class_index(c) < kNumTrackingClasses;
+}
 
 constexpr std::optional<ObjectClass> parse_class(std::string_view name) {
   for (std::size_t i = 0; i < kNumDetectionClasses; ++i) {

@@ -4,9 +4,9 @@
 // class gate are forbidden.
 #include <cmath>
 #include <cstdint>
-#include <utility>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "scoretrack/tracking/tracker_config.hpp"
@@ -50,7 +50,8 @@ class Associator {
 // the same as the full scan.
 class GreedyAssociator final : public Associator {
  public:
-  explicit GreedyAssociator(std::size_t min_pairs_for_grid = 4096) : min_pairs_for_grid_(min_pairs_for_grid) {}
+  explicit GreedyAssociator(std::size_t min_pairs_for_grid = 4096)
+      : min_pairs_for_grid_(min_pairs_for_grid) {}
   std::vector<Match> associate(const AssociationProblem& problem) override;
 
  private:

@@ -7,7 +7,9 @@
 namespace scoretrack::tracking {
 
 // Offset that moves a detection back to the previous frame's time: -velocity x lag (float64).
-inline Vec2 back_offset(const Vec2& velocity, double lag) { return {velocity[0] * -1.0 * lag, velocity[1] * -1.0 * lag}; }
+inline Vec2 back_offset(const Vec2& velocity, double lag) {
+  return {velocity[0] * -1.0 * lag, velocity[1] * -1.0 * lag};
+}
 
 // The detection centre moved back, as compared with tracklet centres (float32).
 inline Point2f back_projected_centre(const Vec2& ct, const Vec2& back, Backprojection flavour) {
@@ -16,10 +18,13 @@ inline Point2f back_projected_centre(const Vec2& ct, const Vec2& back, Backproje
     return {static_cast<float>(ct[0] + static_cast<double>(static_cast<float>(back[0]))),
             static_cast<float>(ct[1] + static_cast<double>(static_cast<float>(back[1])))};
   }
-  return {static_cast<float>(ct[0]) + static_cast<float>(back[0]), static_cast<float>(ct[1]) + static_cast<float>(back[1])};
+  return {static_cast<float>(ct[0]) + static_cast<float>(back[0]),
+          static_cast<float>(ct[1]) + static_cast<float>(back[1])};
 }
 
 // A coasting tracklet's centre one frame later: moved forward by its last offset (float64).
-inline Vec2 coast(const Vec2& ct, const Vec2& back) { return {ct[0] - back[0], ct[1] - back[1]}; }
+inline Vec2 coast(const Vec2& ct, const Vec2& back) {
+  return {ct[0] - back[0], ct[1] - back[1]};
+}
 
 }  // namespace scoretrack::tracking

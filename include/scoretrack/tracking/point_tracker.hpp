@@ -15,8 +15,8 @@
 namespace scoretrack::tracking {
 
 struct Tracklet {
-  Box box;    // the last matched detection; box.score is the tracklet's (refined) score
-  Vec2 ct{};  // centre used for association; moves while coasting, unlike box.translation
+  Box box;      // the last matched detection; box.score is the tracklet's (refined) score
+  Vec2 ct{};    // centre used for association; moves while coasting, unlike box.translation
   Vec2 back{};  // -velocity x lag of the frame it was last matched in
   std::uint64_t id = 0;
   int age = 1;     // 1 when matched this frame, +1 per missed frame

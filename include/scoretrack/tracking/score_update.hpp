@@ -11,15 +11,18 @@ enum class ScoreUpdate { multiplication, parallel_addition, addition, max };
 
 constexpr double fuse_scores(ScoreUpdate f, double a, double b) {
   switch (f) {
-    case ScoreUpdate::multiplication: return 1.0 - (1.0 - a) * (1.0 - b);
+    case ScoreUpdate::multiplication:
+      return 1.0 - (1.0 - a) * (1.0 - b);
     case ScoreUpdate::parallel_addition: {
       const double denom = (1.0 - a) + (1.0 - b);
       // CBMOT divides 0 by 0 here and gets NaN; the limit of the formula is 1.
       if (denom == 0.0) return 1.0;
       return 1.0 - ((1.0 - a) * (1.0 - b)) / denom;
     }
-    case ScoreUpdate::addition: return std::clamp(a + b, 0.0, 1.0);
-    case ScoreUpdate::max: return std::max(a, b);
+    case ScoreUpdate::addition:
+      return std::clamp(a + b, 0.0, 1.0);
+    case ScoreUpdate::max:
+      return std::max(a, b);
   }
   return a;
 }
@@ -35,10 +38,14 @@ constexpr std::optional<ScoreUpdate> parse_score_update(std::string_view s) {
 
 constexpr std::string_view score_update_name(ScoreUpdate f) {
   switch (f) {
-    case ScoreUpdate::multiplication: return "mul";
-    case ScoreUpdate::parallel_addition: return "parallel";
-    case ScoreUpdate::addition: return "add";
-    case ScoreUpdate::max: return "max";
+    case ScoreUpdate::multiplication:
+      return "mul";
+    case ScoreUpdate::parallel_addition:
+      return "parallel";
+    case ScoreUpdate::addition:
+      return "add";
+    case ScoreUpdate::max:
+      return "max";
   }
   return "mul";
 }

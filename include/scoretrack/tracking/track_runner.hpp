@@ -16,7 +16,7 @@ namespace scoretrack::tracking {
 
 struct TrackRunOptions {
   bool ignore_extra_samples = false;  // detections of samples outside the frame list are otherwise an error
-  std::map<std::string, bool> meta_overrides;  // e.g. {"use_camera": true}
+  std::map<std::string, bool> meta_overrides;                         // e.g. {"use_camera": true}
   std::function<void(std::size_t done, std::size_t total)> progress;  // called once per frame
 };
 
