@@ -1,23 +1,13 @@
 #!/usr/bin/env bash
-# Benchmark of `scoretrack simulate` at val scale (150 scenes x 40 samples, 500 boxes per sample):
-# Release build in build-bench/, run under /usr/bin/time -v, prints wall time, MB written, MB/s, peak RSS.
+# Benchmark of `scoretrack simulate` at val scale (150 scenes x 40 samples, 500 boxes per sample), into a
+# fresh temporary folder: wall time, MB written, MB/s, peak RSS. Target: at most 60 s.
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
-build_dir=${BUILD_DIR:-$root/build-bench}
+source "$(dirname "$0")/bench_common.sh"
+bench_build
 out=$(mktemp -d "${TMPDIR:-/tmp}/scoretrack-bench-sim.XXXXXX")
 trap 'rm -rf "$out"' EXIT
-# Build output only on failure.
-if ! { cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DSCORETRACK_BUILD_TESTS=OFF &&
-  cmake --build "$build_dir" -j"${JOBS:-2}" --target scoretrack; } >"$out/build.log" 2>&1; then
-  cat "$out/build.log" >&2
-  exit 1
-fi
-log="$out/time.log"
-/usr/bin/time -v "$build_dir/scoretrack" -q simulate --out "$out/data" --scenes 150 --seed 1 --boxes-per-sample 500 \
-  2>"$log"
-wall=$(awk -F': ' '/Elapsed \(wall clock\)/ {print $2}' "$log" |
-  awk -F: '{ if (NF == 3) print $1 * 3600 + $2 * 60 + $3; else print $1 * 60 + $2 }')
-rss_kb=$(awk -F': ' '/Maximum resident set size/ {print $2}' "$log")
+echo "$(nproc) cores, load average: $(load_average)"
+/usr/bin/time -v -o "$out/time.log" "$bin" -q simulate --out "$out/data" --scenes 150 --seed 1 --boxes-per-sample 500
 bytes=$(du -sb "$out/data" | cut -f1)
-awk -v w="$wall" -v b="$bytes" -v r="$rss_kb" 'BEGIN {
+awk -v w="$(wall_seconds "$out/time.log")" -v b="$bytes" -v r="$(peak_rss_kb "$out/time.log")" 'BEGIN {
   printf "simulate val scale: wall %.2f s, written %.1f MB, %.1f MB/s, peak RSS %.1f MB\n", w, b / 1e6, b / 1e6 / w, r / 1024 }'

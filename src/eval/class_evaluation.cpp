@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/eval/center_distance.hpp"
 #include "scoretrack/eval/numpy_compat.hpp"
 
 namespace scoretrack::eval {
@@ -62,6 +63,7 @@ ClassEvaluation::ClassEvaluation(const std::vector<SceneTracks>& scenes, ObjectC
         fr.gt_ids.push_back(b.id);
         fr.gx.push_back(b.x);
         fr.gy.push_back(b.y);
+        fr.gg.push_back(squared_norm(b.x, b.y));
         ++gt_box_count_;
         if (!seen[b.id]) {
           seen[b.id] = 1;
@@ -73,6 +75,7 @@ ClassEvaluation::ClassEvaluation(const std::vector<SceneTracks>& scenes, ObjectC
         fr.pred_ids.push_back(b.id);
         fr.px.push_back(b.x);
         fr.py.push_back(b.y);
+        fr.pp.push_back(squared_norm(b.x, b.y));
         fr.ps.push_back(b.score);
       }
       // Frames without any box of the class are skipped by every run (no update call).
@@ -89,7 +92,7 @@ ThresholdMetrics ClassEvaluation::run(std::optional<double> threshold, std::vect
   std::vector<double> d_column;
   FrameEvents ev;
   std::vector<std::uint32_t> hids;
-  std::vector<double> hx, hy, hs, dist;
+  std::vector<double> hx, hy, hp, hs, dist;
   std::vector<IdHistory> hist;
   std::vector<std::uint32_t> match_ids;
   const double gate = cfg_->dist_th_tp;
@@ -102,22 +105,23 @@ ThresholdMetrics ClassEvaluation::run(std::optional<double> threshold, std::vect
       hids.clear();
       hx.clear();
       hy.clear();
+      hp.clear();
       hs.clear();
       for (std::size_t j = 0; j < fr.pred_ids.size(); ++j) {
         if (threshold && !(fr.ps[j] >= *threshold)) continue;
         hids.push_back(fr.pred_ids[j]);
         hx.push_back(fr.px[j]);
         hy.push_back(fr.py[j]);
+        hp.push_back(fr.pp[j]);
         hs.push_back(fr.ps[j]);
       }
       const std::size_t n = fr.gt_ids.size(), m = hids.size();
       if (n == 0 && m == 0) continue;
       dist.resize(n * m);
+      const ProductKernel kernel = product_kernel(n, m);
       for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t j = 0; j < m; ++j) {
-          const double dx = fr.gx[i] - hx[j];
-          const double dy = fr.gy[i] - hy[j];
-          const double dd = std::sqrt(dx * dx + dy * dy);
+          const double dd = center_distance(fr.gx[i], fr.gy[i], fr.gg[i], hx[j], hy[j], hp[j], kernel);
           dist[i * m + j] = dd >= gate ? kNaN : dd;
         }
       }

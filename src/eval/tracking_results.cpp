@@ -61,6 +61,10 @@ void validate_tracking_results(const TrackingResults& results, const GroundTruth
 TrackingResults read_tracking_submission(const std::filesystem::path& path) {
   io::SubmissionReaderOptions opts;
   opts.kind = io::SubmissionKind::tracking;
+  // What the devkit accepts: it never looks at sizes or rotations, and allows a non-finite velocity.
+  opts.rotation_norm_tolerance = -1;
+  opts.reject_negative_sizes = false;
+  opts.allow_non_finite_velocity = true;
   io::SubmissionReader reader(path, opts);
   const std::string source = path.string();
   if (!reader.meta_json()) throw InputError(source, "meta", "missing \"meta\" object");

@@ -9,6 +9,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <deque>
+#include <limits>
 #include <string>
 #include <unordered_map>
 
@@ -227,6 +229,8 @@ struct SubmissionReader::Impl {
   std::vector<char> slice;  // reused, with simdjson's padding
   simdjson::dom::parser parser;
   std::vector<SubmissionBox> boxes;
+  std::string rewritten;                   // a slice with Python's NaN/Infinity tokens turned into null
+  std::deque<std::string> non_string_ids;  // tracking ids given as numbers, as their JSON text
 };
 
 SubmissionReader::SubmissionReader(std::filesystem::path path, SubmissionReaderOptions options)
@@ -326,8 +330,49 @@ namespace {
 
 using simdjson::dom::element;
 
+// Python's json.dump writes the non-standard tokens NaN, Infinity and -Infinity, which simdjson rejects.
+// Copies `data` with each of them (outside strings) replaced by null, plus simdjson's padding; false if
+// there were none.
+bool rewrite_non_finite_tokens(const char* data, std::size_t len, std::string& out) {
+  out.clear();
+  bool found = false;
+  bool in_string = false;
+  for (std::size_t i = 0; i < len; ++i) {
+    const char c = data[i];
+    if (in_string) {
+      out.push_back(c);
+      if (c == '\\' && i + 1 < len) {
+        out.push_back(data[++i]);
+      } else if (c == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    const std::string_view rest(data + i, len - i);
+    std::size_t token = 0;
+    if (rest.starts_with("NaN")) {
+      token = 3;
+    } else if (rest.starts_with("Infinity")) {
+      token = 8;
+    } else if (rest.starts_with("-Infinity")) {
+      token = 9;
+    }
+    if (token) {
+      out += "null";
+      i += token - 1;
+      found = true;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    out.push_back(c);
+  }
+  out.append(simdjson::SIMDJSON_PADDING, '\0');
+  return found;
+}
+
 template <std::size_t N, typename Fail>
-void read_numbers(element v, std::array<double, N>& out, const char* field, const Fail& fail) {
+void read_numbers(element v, std::array<double, N>& out, const char* field, const Fail& fail,
+                  bool allow_non_finite = false) {
   simdjson::dom::array arr;
   if (v.get_array().get(arr)) {
     fail(std::string("\"") + field + "\" must be an array of " + std::to_string(N) + " numbers");
@@ -339,9 +384,14 @@ void read_numbers(element v, std::array<double, N>& out, const char* field, cons
   std::size_t n = 0;
   for (element e : arr) {
     double x;
-    // get_double() also accepts integers; NaN/Infinity are not JSON and fail in the parser already.
-    if (e.get_double().get(x)) fail(std::string("\"") + field + "\" must hold numbers");
-    if (!std::isfinite(x)) fail(std::string("\"") + field + "\" holds a non-finite number");
+    if (allow_non_finite && e.is_null()) {
+      x = std::numeric_limits<double>::quiet_NaN();  // NaN, Infinity or null in the file
+    } else if (e.get_double().get(x)) {              // get_double() also accepts integers
+      fail(std::string("\"") + field + "\" must hold finite numbers" +
+           (e.is_null() ? " (found NaN, Infinity or null)" : ""));
+    }
+    if (!allow_non_finite && !std::isfinite(x))
+      fail(std::string("\"") + field + "\" holds a non-finite number");
     out[n++] = x;
   }
 }
@@ -362,6 +412,7 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
                                                        const SampleSlice& sample) {
   auto& impl = *impl_;
   impl.boxes.clear();
+  impl.non_string_ids.clear();
 
   const bool tracking = options_.kind == SubmissionKind::tracking;
   std::size_t box_index = 0;
@@ -371,7 +422,15 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
 
   // The DOM of one sample (a few hundred kB at most); simdjson picks the best kernel at run time.
   simdjson::dom::element doc;
-  if (auto err = impl.parser.parse(data, len, false).get(doc)) {
+  auto err = impl.parser.parse(data, len, false).get(doc);
+  if (err && (std::memchr(data, 'N', len) || std::memchr(data, 'I', len))) {
+    if (rewrite_non_finite_tokens(data, len, impl.rewritten)) {
+      err =
+          impl.parser.parse(impl.rewritten.data(), impl.rewritten.size() - simdjson::SIMDJSON_PADDING, false)
+              .get(doc);
+    }
+  }
+  if (err) {
     throw InputError(path_.string(),
                      "sample " + sample.token + " (array at byte " + std::to_string(sample.offset) + ")",
                      std::string("malformed JSON: ") + simdjson::error_message(err));
@@ -401,7 +460,7 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
         read_numbers(v, box.rotation, "rotation", fail_box);
         has_r = true;
       } else if (key == "velocity") {
-        read_numbers(v, box.velocity, "velocity", fail_box);
+        read_numbers(v, box.velocity, "velocity", fail_box, options_.allow_non_finite_velocity);
         has_v = true;
       } else if (key == name_key) {
         std::string_view name;
@@ -417,7 +476,12 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
         }
         has_score = true;
       } else if (tracking && key == "tracking_id") {
-        if (v.get_string().get(box.tracking_id)) fail_box("\"tracking_id\" must be a string");
+        if (v.get_string().get(box.tracking_id)) {
+          // The devkit takes any JSON value as an id; a number stays distinct from the string of its digits.
+          if (!v.is_number()) fail_box("\"tracking_id\" must be a string or a number");
+          impl.non_string_ids.push_back("\x01" + simdjson::minify(v));
+          box.tracking_id = impl.non_string_ids.back();
+        }
         has_id = true;
       } else if (tracking && key == "num_pts") {
         // The devkit takes int(content["num_pts"]): any finite number, truncated.
@@ -443,8 +507,10 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
                           : (tracking && !has_token)  ? "sample_token"
                                                       : nullptr;
     if (missing) fail_box(std::string("missing field \"") + missing + "\"");
-    for (double s : box.size) {
-      if (s < 0) fail_box("negative size");
+    if (options_.reject_negative_sizes) {
+      for (double s : box.size) {
+        if (s < 0) fail_box("negative size");
+      }
     }
     if (options_.rotation_norm_tolerance >= 0) {
       const auto& q = box.rotation;

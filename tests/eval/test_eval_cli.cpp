@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "fake_nuscenes.hpp"
@@ -103,6 +104,33 @@ TEST(EvalCli, PredictionsThatSayZeroPointsAreRemoved) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out.find(full_car_row) != std::string::npos, pts != 0) << "num_pts " << pts << "\n" << r.out;
   }
+}
+
+// A submission written by Python's json.dump may hold NaN velocities (the devkit's own GT boxes do) and
+// numeric tracking ids; the devkit evaluates it, and so do we, with the same numbers.
+TEST(EvalCli, PythonWrittenNanVelocitiesAndNumericIdsAreAccepted) {
+  TempDir dir;
+  const FakeDb db = synthetic_database();
+  db.write(dir.path() / "v1.0-mini");
+  write_json(dir.path() / "results.json", synthetic_submission(db));
+  const auto reference = run_cli(base_args(dir) + " --split mysplit", dir);
+  ASSERT_EQ(reference.status, 0) << reference.err;
+  auto sub = synthetic_submission(db);
+  std::map<std::string, int> numeric;
+  for (auto& [token, boxes] : sub["results"].items()) {
+    for (auto& b : boxes) {
+      const std::string id = b["tracking_id"];
+      b["tracking_id"] = numeric.emplace(id, static_cast<int>(numeric.size())).first->second;
+    }
+  }
+  std::string text = sub.dump();
+  for (std::size_t at; (at = text.find("\"velocity\":[0,0]")) != std::string::npos;)
+    text.replace(at, 16, "\"velocity\":[NaN,Infinity]");
+  std::ofstream(dir.path() / "python.json") << text;
+  const auto r = run_cli(base_args(dir, "python.json") + " --split mysplit", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto table = [](const std::string& out) { return out.substr(0, out.find("Eval time: ")); };
+  EXPECT_EQ(table(r.out), table(reference.out));
 }
 
 void expect_failure_without_output(const CliRun& r, const TempDir& dir, const std::string& needle) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "scoretrack/core/error.hpp"
 #include "test_files.hpp"
 
@@ -92,7 +94,10 @@ TEST(SubmissionReader, RejectsEachKindOfBadBox) {
   EXPECT_NE(error_of(file_with(R"({"translation": [1, 2, 3]})")).find("missing field \"size\""),
             std::string::npos);
   EXPECT_NE(error_of(file_with(R"([1, 2])")).find("JSON object"), std::string::npos);
-  EXPECT_NE(error_of(file_with(det(R"(, "velocity": [NaN, 0])"))).find("malformed JSON"), std::string::npos);
+  // Python's NaN token is named as such, with the field, not reported as malformed JSON.
+  EXPECT_NE(error_of(file_with(det(R"(, "velocity": [NaN, 0])")))
+                .find("\"velocity\" must hold finite numbers (found NaN"),
+            std::string::npos);
   EXPECT_NE(error_of(file_with(det(R"(, "velocity": [1e999, 0])"))).find("sample s1"), std::string::npos);
 }
 
@@ -154,6 +159,74 @@ TEST(SubmissionReader, TrackingKindReadsOptionalNumPtsTruncatedLikePythonInt) {
     EXPECT_NE(std::string(e.what()).find("num_pts"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("box 0"), std::string::npos) << e.what();
   }
+}
+
+// What Python's json.dump writes for float('nan') and float('inf'), e.g. the devkit's NaN GT velocities.
+TEST(SubmissionReader, PythonNanTokensAreReadAsNanVelocityOnlyWhenAllowed) {
+  TempDir dir;
+  const std::string box =
+      R"({"sample_token": "s1", "translation": [1, 2, 3], "size": [1, 1, 1], "rotation": [1, 0, 0, 0], )"
+      R"("velocity": [NaN, -Infinity], "tracking_id": "NaN Infinity", "tracking_name": "car", "tracking_score": 0.5})";
+  const auto path = dir.write("t.json", file_with(box));
+  SubmissionReader lenient(path, {.kind = SubmissionKind::tracking, .allow_non_finite_velocity = true});
+  const auto b = lenient.read(lenient.samples()[0]);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_TRUE(std::isnan(b[0].velocity[0]));
+  EXPECT_TRUE(std::isnan(b[0].velocity[1]));
+  EXPECT_EQ(b[0].tracking_id, "NaN Infinity");  // tokens inside strings are left alone
+  SubmissionReader strict(path, {.kind = SubmissionKind::tracking});
+  try {
+    strict.read(strict.samples()[0]);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sample s1, box 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("velocity"), std::string::npos) << e.what();
+  }
+  // NaN elsewhere is an error even when velocities may be NaN.
+  const auto bad =
+      dir.write("b.json", file_with(R"({"sample_token": "s1", "translation": [1, NaN, 3], )"
+                                    R"("size": [1, 1, 1], "rotation": [1, 0, 0, 0], "velocity": [0, 0], )"
+                                    R"("tracking_id": "7", "tracking_name": "car", "tracking_score": 0.5})"));
+  SubmissionReader rb(bad, {.kind = SubmissionKind::tracking, .allow_non_finite_velocity = true});
+  try {
+    rb.read(rb.samples()[0]);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("translation"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SubmissionReader, NumericTrackingIdsAreKeptApartFromStringIds) {
+  TempDir dir;
+  auto box = [](const std::string& id) {
+    return R"({"sample_token": "s1", "translation": [1, 2, 3], "size": [1, 1, 1], "rotation": [1, 0, 0, 0], )"
+           R"("velocity": [0, 0], "tracking_id": )" +
+           id + R"(, "tracking_name": "car", "tracking_score": 0.5})";
+  };
+  const auto path = dir.write("t.json", file_with(box("7") + "," + box(R"("7")") + "," + box("7")));
+  SubmissionReader r(path, {.kind = SubmissionKind::tracking});
+  const auto b = r.read(r.samples()[0]);
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_EQ(b[0].tracking_id, b[2].tracking_id);
+  EXPECT_NE(b[0].tracking_id, b[1].tracking_id);
+  EXPECT_EQ(b[1].tracking_id, "7");
+  const auto bad = dir.write("b.json", file_with(box("[7]")));
+  SubmissionReader rb(bad, {.kind = SubmissionKind::tracking});
+  EXPECT_THROW(rb.read(rb.samples()[0]), InputError);
+}
+
+TEST(SubmissionReader, SizeAndRotationChecksCanBeSwitchedOff) {
+  TempDir dir;
+  const auto path =
+      dir.write("t.json", file_with(R"({"sample_token": "s1", "translation": [1, 2, 3], )"
+                                    R"("size": [-1, 1, 1], "rotation": [0, 0, 0, 0], "velocity": [0, 0], )"
+                                    R"("tracking_id": "7", "tracking_name": "car", "tracking_score": 0.5})"));
+  SubmissionReader strict(path, {.kind = SubmissionKind::tracking});
+  EXPECT_THROW(strict.read(strict.samples()[0]), InputError);
+  SubmissionReader lenient(
+      path,
+      {.kind = SubmissionKind::tracking, .rotation_norm_tolerance = -1, .reject_negative_sizes = false});
+  EXPECT_EQ(lenient.read(lenient.samples()[0]).size(), 1u);
 }
 
 }  // namespace

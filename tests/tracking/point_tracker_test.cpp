@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <optional>
+#include <string>
 
 namespace scoretrack::tracking {
 namespace {
@@ -113,7 +114,11 @@ INSTANTIATE_TEST_SUITE_P(Tracker, CbmotWorkedExample,
                                                {true, true, false, true, false, false, false, false}},
                                            Row{std::nullopt,
                                                {0.6, 0.5, 0.5, 0.3, 0.3, 0.3, kNone, kNone},
-                                               {true, true, false, true, false, false, false, false}}));
+                                               {true, true, false, true, false, false, false, false}}),
+                         [](const ::testing::TestParamInfo<Row>& info) {
+                           return info.param.update ? std::string(score_update_name(*info.param.update))
+                                                    : std::string("count");
+                         });
 
 // Number of consecutive misses a lone tracklet with `score` survives under decay 0.2.
 int misses_survived(double score) {

@@ -49,9 +49,9 @@ class ClassEvaluation {
  private:
   struct Frame {
     std::vector<std::uint32_t> gt_ids;
-    std::vector<double> gx, gy;
+    std::vector<double> gx, gy, gg;  // gg: squared norms, as scikit-learn precomputes them
     std::vector<std::uint32_t> pred_ids;
-    std::vector<double> px, py, ps;
+    std::vector<double> px, py, pp, ps;
   };
   struct Scene {
     std::uint32_t num_gt_ids = 0;

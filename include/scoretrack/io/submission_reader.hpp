@@ -38,7 +38,10 @@ struct SubmissionReaderOptions {
   // Quaternions whose norm differs from 1 by more than this are an error; smaller deviations (CenterPoint
   // writes slightly unnormalised ones) are normalised. A negative value disables check and normalisation.
   double rotation_norm_tolerance = 1e-2;
-  // Velocity NaN cannot be expressed in standard JSON; the flag exists for a lenient future reader.
+  bool reject_negative_sizes = true;
+  // Python's json.dump writes NaN, Infinity and -Infinity. They are read (as JSON null) wherever a
+  // non-finite number is accepted: in "velocity" when this is set (the devkit's rule), nowhere else.
+  bool allow_non_finite_velocity = false;
   std::size_t block_size = 1u << 20;  // small enough to stay in cache: fresh memory is costly to touch
 };
 
