@@ -52,6 +52,7 @@ void run_eval(const EvalArgs& a) {
       a.config.empty() ? eval::default_eval_config() : eval::load_eval_config(a.config);
   if (!std::filesystem::is_regular_file(a.results))
     throw InputError(a.results, "", "results file does not exist");
+  io::check_output_directory(a.output_dir, "--output-dir");
 
   eval::GtLoadRequest req{a.dataroot, a.version, a.split, comma_list(a.scenes)};
   if (!a.scenes.empty() && req.scenes.empty()) throw ConfigError("--scenes: no scene names given");
@@ -129,7 +130,9 @@ void add_eval_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--per-scene", args->per_scene,
                 "Also write metrics_per_scene.json (the metrics of each scene)");
-  cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->callback([args] { run_eval(*args); });
 }
 

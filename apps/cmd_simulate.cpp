@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/persist/ois_simulation.hpp"
 #include "scoretrack/sim/simulate.hpp"
 
@@ -21,24 +22,30 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--out", options->out_dir,
                   "Output directory (DIR/<version>/*.json, DIR/detections.json, ...)")
       ->required();
+  // Unsigned options would take "-1" as 2^64 - 1: refuse negative numbers instead.
   cmd->add_option("--scenes", options->scenes, "Number of scenes (named from the split's list, in order)")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "Random seed; the same seed gives byte-identical files")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--version", options->version, "Database version directory")->capture_default_str();
   cmd->add_option("--split", options->split, "Official split whose scene names are used")
       ->capture_default_str();
   cmd->add_option("--boxes-per-sample", options->boxes_per_sample, "Maximum detections per sample")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--difficulty", *difficulty, "Model preset")
       ->check(CLI::IsMember({"easy", "nuscenes", "hard"}))
       ->capture_default_str();
   cmd->add_option("--samples-per-scene", options->samples_per_scene, "Key frames per scene")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("--ois", *ois,
                 "Instead: write the Object Integrity Score experiment (OUT/ois_frames.json, "
                 "OUT/ois_ground_truth.json) for `persist`");
   cmd->callback([options, difficulty, ois] {
+    io::check_output_directory(options->out_dir, "--out");
     if (*ois) {
       std::filesystem::create_directories(options->out_dir);
       persist::simulate_ois(options->out_dir, options->seed);

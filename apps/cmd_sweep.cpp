@@ -28,7 +28,7 @@ struct SweepArgs {
   std::vector<std::string> grids;
   unsigned jobs = 0;
   std::uint64_t max_configs = 10000;
-  bool per_class = false;
+  bool per_class = false, ignore_extra = false;
 };
 
 struct MergeArgs {
@@ -64,6 +64,7 @@ void run_sweep(const SweepArgs& a) {
   const auto metric = metric_or_throw(a.metric);
   if (a.per_class) sweep::check_per_class_metric(metric);
   if (a.out.empty()) throw ConfigError("sweep needs --out DIR");
+  io::check_output_directory(a.out, "--out");
   tracking::TrackerConfig base;
   if (!a.config.empty()) {
     if (auto p = tracking::preset(a.config))
@@ -84,6 +85,12 @@ void run_sweep(const SweepArgs& a) {
   const std::filesystem::path out = a.out;
   auto plan = sweep::plan_sweep(grid, shard, sweep::read_results(out));
   const std::size_t shard_size = plan.todo.size() + plan.done.size();
+  if (!plan.foreign.empty()) {
+    spdlog::warn(
+        "sweep: {} rows in {} are not configurations of this grid/shard: kept in the results files "
+        "with their own indices, not ranked (use a new --out to keep grids apart)",
+        plan.foreign.size(), a.out);
+  }
   spdlog::info("sweep: {} configurations in the grid, {} in shard {}/{}, {} already done, {} to run",
                grid.size(), shard_size, shard.index, shard.count, plan.done.size(), plan.todo.size());
 
@@ -108,8 +115,16 @@ void run_sweep(const SweepArgs& a) {
       spdlog::warn("{} of {} frames have no detections in {}; tracked as empty frames",
                    ds.frames_without_detections, inputs->detections.size(), a.detections);
     }
+    if (ds.extra_samples && !a.ignore_extra) {
+      throw InputError(a.detections, "results",
+                       std::to_string(ds.extra_samples) + " samples are not in split " + a.split +
+                           " (--ignore-extra-samples skips them)");
+    }
     if (ds.extra_samples) {
       spdlog::warn("{} samples of {} are not in split {}; skipped", ds.extra_samples, a.detections, a.split);
+    }
+    if (ds.boxes == 0) {
+      throw InputError(a.detections, "results", "no detections for any sample of split " + a.split);
     }
   }
 
@@ -163,7 +178,7 @@ void run_sweep(const SweepArgs& a) {
     const auto outcome = sweep::evaluate_per_class(data, rows, best, metric, base, 0);
     const auto report = sweep::per_class_report(rows, best, metric, outcome);
     io::write_file_atomically(out / "best_per_class.json", report.dump(2) + "\n");
-    write_best(out, outcome.single_config);
+    write_best(out, outcome.per_class_config);
     std::cout << "\nper-class selection by " << a.metric << ":\n";
     for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
       const auto& r = rows[outcome.class_rows[c]];
@@ -175,9 +190,9 @@ void run_sweep(const SweepArgs& a) {
     }
     std::cout << "  best single row:                      " << a.metric << " "
               << sweep::format_number(rows[best].metric(metric)) << "\n"
-              << "  per-class tracking (evaluated):       " << a.metric << " "
+              << "  per-class config (evaluated, best.json): " << a.metric << " "
               << sweep::format_number(outcome.per_class_tracking.overall(metric)) << "\n"
-              << "  single config, per-class max_distance (evaluated, best.json): " << a.metric << " "
+              << "  one shared tracker, per-class max_distance (evaluated): " << a.metric << " "
               << sweep::format_number(outcome.single_config_result.overall(metric)) << "\n"
               << std::flush;
     spdlog::info("sweep: per-class combinations evaluated in {:.1f} s; wrote {}/best_per_class.json",
@@ -224,11 +239,16 @@ void add_sweep_command(CLI::App& app) {
       "stand for the *_threshold parameters)");
   cmd->add_option("--grid-file", args->grid_file,
                   "Grid JSON {name: \"a:b:s\" | [values]} (before --grid axes)");
-  cmd->add_option("--jobs", args->jobs, "Configurations evaluated in parallel (0 = hardware threads)");
+  cmd->add_option("--jobs", args->jobs, "Configurations evaluated in parallel (0 = hardware threads)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--metric", args->metric, "Ranking metric")->capture_default_str();
   cmd->add_flag("--per-class", args->per_class, "Choose parameters per class and evaluate their combination");
+  cmd->add_flag("--ignore-extra-samples", args->ignore_extra,
+                "Skip detections of samples outside the split instead of refusing the file");
   cmd->add_option("--shard", args->shard, "I/N: run configurations I, I+N, I+2N, ...")->capture_default_str();
-  cmd->add_option("--max-configs", args->max_configs, "Refuse larger grids")->capture_default_str();
+  cmd->add_option("--max-configs", args->max_configs, "Refuse larger grids")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--eval-config", args->eval_config, "Evaluation config JSON (default tracking_nips_2019)");
   cmd->add_option("--out", args->out,
                   "Sweep directory (results.csv, results.jsonl, best.json; resumed if present)");

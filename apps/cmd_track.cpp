@@ -1,5 +1,6 @@
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -74,6 +75,9 @@ tracking::TrackerConfig effective_config(const TrackArgs& a) {
   }
   for (const auto& kv : a.sets) {
     const auto [name, value] = key_value(kv, "--set");
+    if (name == "preset") {
+      throw ConfigError("--set preset=" + value + " would discard the other settings; use --config " + value);
+    }
     tracking::set_parameter(c, name, value);
   }
   tracking::validate(c);
@@ -87,12 +91,30 @@ void run_track(const TrackArgs& a) {
     if (a.output.empty()) return;
   }
   if (a.detections.empty() || a.output.empty()) throw ConfigError("track needs --detections and --output");
+  for (std::size_t i = 0; i < kNumDetectionClasses && !a.output_classes.empty(); ++i) {
+    const auto cls = static_cast<ObjectClass>(i);
+    if (config.output_classes.contains(cls) && !config.tracked_classes.contains(cls)) {
+      spdlog::warn("output class {} is not among the tracked classes: no {} boxes will be written",
+                   class_name(cls), class_name(cls));
+    }
+  }
+  if (config.max_boxes_per_sample > 500) {
+    spdlog::warn(
+        "max_boxes_per_sample {} is above the nuScenes limit of 500: the devkit will refuse the output",
+        config.max_boxes_per_sample);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<io::Frame> frames;
   if (!a.frames.empty()) {
     if (!a.dataroot.empty()) throw ConfigError("give either --frames or --dataroot, not both");
+    if (!a.scenes.empty() || !a.split.empty()) {
+      throw ConfigError(
+          "--split and --scenes select scenes from the tables (--dataroot); with --frames the "
+          "frame list decides");
+    }
     frames = io::read_frames_meta(a.frames);
   } else if (!a.dataroot.empty()) {
+    if (!a.scenes.empty() && !a.split.empty()) throw ConfigError("give either --split or --scenes, not both");
     if (!a.scenes.empty()) {
       frames = io::frames_from_tables(a.dataroot, a.version, split_list(a.scenes),
                                       io::SceneSelection::all_required);
@@ -111,6 +133,13 @@ void run_track(const TrackArgs& a) {
   options.ignore_extra_samples = a.ignore_extra;
   for (const auto& kv : a.meta) {
     const auto [key, value] = key_value(kv, "--meta");
+    static constexpr std::string_view kMetaKeys[] = {"use_camera", "use_lidar", "use_radar", "use_map",
+                                                     "use_external"};
+    if (std::find(std::begin(kMetaKeys), std::end(kMetaKeys), key) == std::end(kMetaKeys)) {
+      throw ConfigError("--meta " + key +
+                        ": not a nuScenes meta key (use_camera, use_lidar, use_radar, use_map, "
+                        "use_external)");
+    }
     if (value != "true" && value != "false") throw ConfigError("--meta " + key + " expects true or false");
     options.meta_overrides[key] = value == "true";
   }

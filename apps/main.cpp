@@ -11,6 +11,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"scoretrack: fast nuScenes-style 3D multi-object tracking and its evaluation"};
   app.require_subcommand(1);
+  app.fallthrough();  // -v/-q also after the subcommand
   bool verbose = false;
   bool quiet = false;
   app.add_flag("-v,--verbose", verbose, "Debug logging")->configurable(false);
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version-info exit 0; every command-line mistake is "bad parameters" (2).
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const scoretrack::InputError& e) {
     spdlog::error("{}", e.what());
     return 3;

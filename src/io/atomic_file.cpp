@@ -74,3 +74,27 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
 }
 
 }  // namespace scoretrack::io
+
+namespace scoretrack::io {
+
+void check_output_directory(const std::filesystem::path& dir, std::string_view flag) {
+  const auto fail = [&](const std::string& why) {
+    throw ConfigError(std::string(flag) + " " + dir.string() + ": " + why);
+  };
+  std::error_code ec;
+  // The directory itself, or the nearest ancestor that exists (the rest is created when writing).
+  std::filesystem::path p = dir.empty() ? std::filesystem::path(".") : dir;
+  while (!std::filesystem::exists(p, ec)) {
+    if (!p.has_parent_path() || p.parent_path() == p) {
+      p = ".";
+      break;
+    }
+    p = p.parent_path();
+  }
+  if (!std::filesystem::is_directory(p, ec)) {
+    fail(p == dir ? "exists and is not a directory" : p.string() + " is not a directory");
+  }
+  if (::access(p.c_str(), W_OK) != 0) fail(p.string() + " is not writable: " + std::strerror(errno));
+}
+
+}  // namespace scoretrack::io

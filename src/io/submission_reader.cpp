@@ -474,6 +474,11 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
         if (v.get_double().get(box.score) || !std::isfinite(box.score)) {
           fail_box(concat("\"", key, "\" must be a finite number"));
         }
+        // A detector's confidence; the score lifecycle assumes [0, 1]. (The devkit accepts any
+        // tracking_score, so tracking files are not checked.)
+        if (!tracking && !(box.score >= 0.0 && box.score <= 1.0)) {
+          fail_box(concat("\"", key, "\" must be in [0, 1], is ", std::to_string(box.score)));
+        }
         has_score = true;
       } else if (tracking && key == "tracking_id") {
         if (v.get_string().get(box.tracking_id)) {

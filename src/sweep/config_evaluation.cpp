@@ -57,40 +57,6 @@ eval::TrackingResults track_in_memory(const DetectionStore& detections, const tr
   return results;
 }
 
-eval::TrackingResults track_classes_separately(const DetectionStore& detections,
-                                               const std::map<ObjectClass, tracking::TrackerConfig>& configs,
-                                               std::size_t max_boxes_per_sample) {
-  eval::TrackingResults merged;
-  merged.samples.reserve(detections.size());
-  for (const auto& [cls, base] : configs) {
-    tracking::TrackerConfig c = base;
-    c.tracked_classes = ClassSet{};
-    c.tracked_classes.insert(cls);
-    c.output_classes = c.tracked_classes;
-    tracking::validate(c);
-    auto part = track_in_memory(detections, c, nullptr, std::to_string(class_index(cls)) + "_");
-    for (auto& [token, boxes] : part.samples) {
-      auto& dst = merged.samples[token];
-      dst.insert(dst.end(), std::make_move_iterator(boxes.begin()), std::make_move_iterator(boxes.end()));
-    }
-  }
-  std::vector<std::size_t> order;
-  for (auto& [token, boxes] : merged.samples) {
-    if (boxes.size() <= max_boxes_per_sample) continue;
-    order.resize(boxes.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return boxes[a].score > boxes[b].score; });
-    order.resize(max_boxes_per_sample);
-    std::sort(order.begin(), order.end());
-    std::vector<eval::TrackBox> kept;
-    kept.reserve(order.size());
-    for (std::size_t i : order) kept.push_back(std::move(boxes[i]));
-    boxes = std::move(kept);
-  }
-  return merged;
-}
-
 eval::EvalResult evaluate_results(const SweepData& data, eval::TrackingResults&& results,
                                   unsigned eval_threads) {
   results.meta_json = data.meta_json;

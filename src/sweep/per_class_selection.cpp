@@ -101,23 +101,34 @@ tracking::TrackerConfig combine_max_distance(const std::vector<SweepRow>& rows, 
   return combined;
 }
 
+tracking::TrackerConfig combine_per_class(const std::vector<SweepRow>& rows,
+                                          const std::array<std::size_t, kNumTrackingClasses>& class_rows,
+                                          std::size_t best, const tracking::TrackerConfig& base) {
+  tracking::TrackerConfig combined = row_config(rows[best], base);
+  combined.per_class.clear();
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+    const auto cls = static_cast<ObjectClass>(c);
+    if (!combined.output_classes.contains(cls)) continue;
+    tracking::TrackerConfig own = row_config(rows[class_rows[c]], base);
+    own.per_class.clear();
+    own.tracked_classes = ClassSet{};
+    own.tracked_classes.insert(cls);
+    own.output_classes = own.tracked_classes;
+    own.max_boxes_per_sample = combined.max_boxes_per_sample;
+    combined.per_class.push_back({cls, std::move(own)});
+  }
+  tracking::validate(combined);
+  return combined;
+}
+
 PerClassOutcome evaluate_per_class(const SweepData& data, const std::vector<SweepRow>& rows, std::size_t best,
                                    eval::Metric metric, const tracking::TrackerConfig& base,
                                    unsigned eval_threads) {
   PerClassOutcome out;
   out.class_rows = best_rows_per_class(rows, metric);
-  std::map<ObjectClass, tracking::TrackerConfig> configs;
-  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
-    const auto cls = static_cast<ObjectClass>(c);
-    const auto config = row_config(rows[out.class_rows[c]], base);
-    if (config.output_classes.contains(cls)) configs.emplace(cls, config);
-  }
-  const auto& best_config = row_config(rows[best], base);
+  out.per_class_config = combine_per_class(rows, out.class_rows, best, base);
   out.per_class_tracking =
-      evaluate_results(data,
-                       track_classes_separately(*data.detections, configs,
-                                                static_cast<std::size_t>(best_config.max_boxes_per_sample)),
-                       eval_threads);
+      evaluate_results(data, track_in_memory(*data.detections, out.per_class_config), eval_threads);
   out.single_config = combine_max_distance(rows, best, metric, base);
   out.single_config_result =
       evaluate_results(data, track_in_memory(*data.detections, out.single_config), eval_threads);
@@ -147,13 +158,15 @@ nlohmann::ordered_json per_class_report(const std::vector<SweepRow>& rows, std::
   best_row[std::string(eval::metric_name(metric))] = number_or_null(rows[best].metric(metric));
   j["best_single_row"] = best_row;
   j["per_class_tracking"] = metrics_json(outcome.per_class_tracking);
+  j["per_class_tracking"]["config"] = tracking::to_json(outcome.per_class_config);
   j["per_class_tracking"]["note"] =
-      "each class tracked with its own config (classes reduced to that class), outputs merged, evaluated";
+      "each class tracked on its own with its best row's parameters (per_class entries); written to "
+      "best.json; evaluated";
   j["single_config"] = metrics_json(outcome.single_config_result);
   j["single_config"]["config"] = tracking::to_json(outcome.single_config);
   j["single_config"]["note"] =
       "best row with per-class max_distance from the best row per class among rows sharing every other "
-      "parameter; written to best.json; evaluated";
+      "parameter: one shared tracker; evaluated";
   return j;
 }
 

@@ -14,13 +14,13 @@
 namespace scoretrack::tracking {
 
 FrameLoop::FrameLoop(const TrackerConfig& config, FrameSink sink)
-    : tracker_(config),
-      sink_(std::move(sink)),
-      limit_(static_cast<std::size_t>(config.max_boxes_per_sample)) {}
+    : sink_(std::move(sink)), limit_(static_cast<std::size_t>(config.max_boxes_per_sample)) {
+  for (auto& c : split_by_class(config)) trackers_.emplace_back(std::move(c));
+}
 
 void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool found) {
   if (frame.first) {
-    tracker_.reset();
+    for (auto& t : trackers_) t.reset();
     last_timestamp_ = frame.timestamp;
     ++stats_.scenes;
   }
@@ -28,7 +28,21 @@ void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool 
   last_timestamp_ = frame.timestamp;
   if (!found) ++stats_.frames_without_detections;
   stats_.detections_read += dets.size();
-  const auto& out = tracker_.step(dets, lag);
+  // Every tracker sees the whole frame (an empty frame ends all tracklets, as in the references).
+  const std::vector<TrackOutput>* stepped = &merged_;
+  if (trackers_.size() == 1) {
+    stepped = &trackers_.front().step(dets, lag);
+  } else {
+    merged_.clear();
+    const std::uint64_t n = trackers_.size();
+    for (std::uint64_t k = 0; k < n; ++k) {
+      for (TrackOutput o : trackers_[k].step(dets, lag)) {
+        o.id = o.id * n + k;  // ids of different trackers never collide
+        merged_.push_back(o);
+      }
+    }
+  }
+  const auto& out = *stepped;
   std::span<const TrackOutput> written(out);
   if (out.size() > limit_) {
     // Keep the highest scores, in their original order (stable on ties).

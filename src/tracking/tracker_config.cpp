@@ -106,9 +106,13 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
     if (!base) bad(source, "preset", "unknown preset \"" + p->get<std::string>() + "\"");
     c = *base;
   }
+  const nlohmann::json* per_class = nullptr;
   for (const auto& [key, v] : j.items()) {
     if (key == "preset" || key == "description") continue;
-    if (key == "tracked_classes") {
+    if (key == "per_class") {
+      if (!v.is_object()) bad(source, key, "expected an object {class: {parameter: value}}");
+      per_class = &v;
+    } else if (key == "tracked_classes") {
       c.tracked_classes = class_set(v, source, key);
     } else if (key == "output_classes") {
       c.output_classes = class_set(v, source, key);
@@ -167,8 +171,66 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
       bad(source, key, "unknown parameter");
     }
   }
+  // Keys of `j` changed the shared parameters; classes with an entry of their own keep it on top.
+  std::vector<ClassTrackerConfig> entries;
+  if (per_class) {
+    TrackerConfig shared = c;
+    shared.per_class.clear();
+    for (const auto& [name, overrides] : per_class->items()) {
+      const std::string place = "per_class." + name;
+      const auto cls = class_or_throw(name, source, "per_class");
+      if (!c.output_classes.contains(cls)) bad(source, place, "not an output class");
+      if (!overrides.is_object()) bad(source, place, "expected an object {parameter: value}");
+      for (const char* k :
+           {"preset", "per_class", "tracked_classes", "output_classes", "max_boxes_per_sample"}) {
+        if (overrides.contains(k)) bad(source, place + "." + k, "cannot differ per class");
+      }
+      ClassTrackerConfig e{cls, apply_config_json(shared, overrides, source + " " + place)};
+      e.config.tracked_classes = ClassSet{};
+      e.config.tracked_classes.insert(cls);
+      e.config.output_classes = e.config.tracked_classes;
+      entries.push_back(std::move(e));
+    }
+  } else {
+    // Shared keys set later (flags, grids) apply to every class's own tracker too.
+    for (auto& e : c.per_class) {
+      nlohmann::json shared_keys = j;
+      for (const char* k :
+           {"preset", "description", "tracked_classes", "output_classes", "max_boxes_per_sample"})
+        shared_keys.erase(k);
+      if (!shared_keys.empty()) {
+        const ClassSet only = e.config.tracked_classes;
+        e.config = apply_config_json(e.config, shared_keys, source);
+        e.config.tracked_classes = e.config.output_classes = only;
+      }
+    }
+    entries = std::move(c.per_class);
+  }
+  c.per_class = std::move(entries);
   validate(c);
   return c;
+}
+
+std::vector<TrackerConfig> split_by_class(const TrackerConfig& config) {
+  std::vector<TrackerConfig> out;
+  TrackerConfig shared = config;
+  shared.per_class.clear();
+  for (const auto& e : config.per_class) {
+    ClassSet tracked, written;
+    for (std::size_t i = 0; i < kNumDetectionClasses; ++i) {
+      const auto cls = static_cast<ObjectClass>(i);
+      if (cls == e.cls) continue;
+      if (shared.tracked_classes.contains(cls)) tracked.insert(cls);
+      if (shared.output_classes.contains(cls)) written.insert(cls);
+    }
+    shared.tracked_classes = tracked;
+    shared.output_classes = written;
+  }
+  // A shared tracker that writes nothing cannot change any output: it is not run.
+  if (config.per_class.empty() || (!shared.tracked_classes.empty() && !shared.output_classes.empty()))
+    out.push_back(shared);
+  for (const auto& e : config.per_class) out.push_back(e.config);
+  return out;
 }
 
 TrackerConfig load_config_file(const std::string& path, TrackerConfig base) {
@@ -206,6 +268,26 @@ nlohmann::json to_json(const TrackerConfig& c) {
   j["deletion_threshold"] = opt(c.deletion_threshold);
   j["detection_threshold"] = opt(c.detection_threshold);
   j["max_boxes_per_sample"] = c.max_boxes_per_sample;
+  if (!c.per_class.empty()) {
+    nlohmann::json per_class = nlohmann::json::object();
+    for (const auto& e : c.per_class) {
+      // Only what differs from the shared parameters.
+      const nlohmann::json own = to_json(e.config);
+      nlohmann::json diff = nlohmann::json::object();
+      for (const auto& [key, value] : own.items()) {
+        if (key == "tracked_classes" || key == "output_classes" || key == "max_boxes_per_sample") continue;
+        if (key == "max_distance") {
+          const double d = e.config.max_distance[class_index(e.cls)];
+          if (d != c.max_distance[class_index(e.cls)])
+            diff["max_distance"][std::string(class_name(e.cls))] = d;
+        } else if (value != j[key]) {
+          diff[key] = value;
+        }
+      }
+      per_class[std::string(class_name(e.cls))] = diff;
+    }
+    j["per_class"] = per_class;
+  }
   return j;
 }
 
@@ -246,6 +328,13 @@ void set_parameter(TrackerConfig& c, std::string_view name, std::string_view val
 
 void validate(const TrackerConfig& c) {
   auto fail = [](const std::string& what) { throw ConfigError("invalid tracker config: " + what); };
+  ClassSet with_own;
+  for (const auto& e : c.per_class) {
+    if (with_own.contains(e.cls)) fail("per_class lists " + std::string(class_name(e.cls)) + " twice");
+    with_own.insert(e.cls);
+    if (!e.config.per_class.empty()) fail("per_class entries cannot have per_class entries");
+    validate(e.config);
+  }
   if (c.tracked_classes.empty()) fail("no tracked classes");
   for (std::size_t i = 0; i < kNumDetectionClasses; ++i) {
     if (!(c.max_distance[i] >= 0) || !std::isfinite(c.max_distance[i])) {

@@ -155,4 +155,55 @@ TEST(TrackCommand, OutputKeepsAtMostTheLimitOfBoxesPerSampleByScore) {
   EXPECT_NE(r.output.find("1 boxes dropped in 1 samples"), std::string::npos) << r.output;
 }
 
+TEST(TrackCommand, DetectionScoresOutsideTheUnitIntervalAreRejected) {
+  Sequence s;
+  const auto det = s.dir.write("scores.json", R"({"results": {"f0": [)" + box("car", 1, 1, 0, 0, .5) + ", " +
+                                                  box("car", 9, 9, 0, 0, 1.5) + "]}}");
+  const auto out = s.dir.path() / "t.json";
+  const CommandResult r = run("track --detections " + det.string() + " --frames " + s.frames.string() +
+                              " --output " + out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("sample f0, box 1: \"detection_score\" must be in [0, 1]"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(TrackCommand, ContradictoryOrIgnoredOptionsAreRefusedWithExitCode2) {
+  Sequence s;
+  const auto out = (s.dir.path() / "t.json").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {s.args("centerpoint", out) + " --scenes scene-0001", "with --frames the frame list decides"},
+      {s.args("centerpoint", out) + " --split val", "with --frames the frame list decides"},
+      {s.args("centerpoint", out) + " --set preset=cbmot-score", "use --config cbmot-score"},
+      {s.args("centerpoint", out) + " --meta use_sonar=true", "not a nuScenes meta key"},
+      {s.args("centerpoint", out) + " --no-such-flag", "no-such-flag"},
+      {"track --dataroot " + s.dir.path().string() + " --split val --scenes a --detections " +
+           s.detections.string() + " --output " + out,
+       "either --split or --scenes"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const CommandResult r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  }
+}
+
+TEST(TrackCommand, GlobalFlagsAreAcceptedAfterTheSubcommand) {
+  Sequence s;
+  const auto out = (s.dir.path() / "t.json").string();
+  const CommandResult r = run(s.args("centerpoint", out) + " -q");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("[info]"), std::string::npos) << r.output;
+}
+
+TEST(TrackCommand, OutputClassesThatAreNotTrackedAreReported) {
+  Sequence s;
+  const auto out = (s.dir.path() / "t.json").string();
+  const CommandResult r = run(s.args("centerpoint", out) + " --classes car --output-classes car,bus");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("output class bus is not among the tracked classes"), std::string::npos)
+      << r.output;
+}
+
 }  // namespace

@@ -29,7 +29,9 @@ TEST(CenterDistance, ReproducesNumpyOpenBlasBitForBitForEveryMatrixShape) {
       {{{582.854, 1398.411}}, {{582.8539489692923, 1398.410970203049}}, 0, 0, 0x1.bb67ae8584caap-15},
       // 1 x m and n x 1 (gemv)
       {{{1507.966, 2458.01}},
-       {{1507.966, 2458.01}, {1507.9659329434176, 2458.009807965941}, {1507.965953240244, 2458.0098806797523}},
+       {{1507.966, 2458.01},
+        {1507.9659329434176, 2458.009807965941},
+        {1507.965953240244, 2458.0098806797523}},
        0,
        1,
        0x1.a887293fd6f34p-13},
@@ -50,8 +52,8 @@ TEST(CenterDistance, ReproducesNumpyOpenBlasBitForBitForEveryMatrixShape) {
 
 TEST(CenterDistance, CoincidentCentresCanBeAFewMicrometresApartAsInTheDevkit) {
   // Identical boxes: the direct formula says 0; numpy + OpenBLAS say 2^-15 m for this one.
-  const Case c{{{1820.288, 420.27}, {374.911, 2160.958}, {1593.34, 979.161}}, {{1593.34, 979.161}}, 2, 0,
-               0x1.0p-15};
+  const Case c{
+      {{1820.288, 420.27}, {374.911, 2160.958}, {1593.34, 979.161}}, {{1593.34, 979.161}}, 2, 0, 0x1.0p-15};
   EXPECT_EQ(distance_of(c), c.expected);
   EXPECT_EQ(std::hypot(1593.34 - 1593.34, 979.161 - 979.161), 0.0);
 }

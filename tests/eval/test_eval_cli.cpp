@@ -229,6 +229,20 @@ TEST(EvalCli, MissingTableIsRejected) {
   expect_failure_without_output(run_cli(base_args(dir) + " --split mini_val", dir), dir, "instance.json");
 }
 
+TEST(EvalCli, OutputDirThatIsAFileIsRejectedBeforeLoading) {
+  TempDir dir;
+  const FakeDb db = mini_val_database();
+  db.write(dir.path() / "v1.0-mini");
+  write_json(dir.path() / "results.json", synthetic_submission(db));
+  std::ofstream(dir.path() / "out") << "a file";
+  const auto r = run_cli(base_args(dir) + " --split mini_val", dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--output-dir"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("exists and is not a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("ground truth:"), std::string::npos) << "checked before the tables are read\n"
+                                                            << r.err;
+}
+
 TEST(EvalCli, UnknownCompatModeIsRejected) {
   TempDir dir;
   const FakeDb db = synthetic_database();

@@ -97,13 +97,20 @@ TEST(SweepInMemory, InMemoryTrackingMatchesTheTrackCommandAndFileEvaluation) {
   }
 }
 
-TEST(PerClass, TrackingClassesSeparatelyWithOneConfigEqualsTheFullRun) {
+TEST(PerClass, TrackingEveryClassOnItsOwnWithOneConfigEqualsTheFullRun) {
   const auto config = small_grid().config(0);
   const auto& in = inputs();
   const auto full = evaluate_config(in.data(), config).result;
-  std::map<ObjectClass, tracking::TrackerConfig> configs;
-  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) configs.emplace(static_cast<ObjectClass>(c), config);
-  const auto separate = evaluate_results(in.data(), track_classes_separately(in.detections, configs, 500), 1);
+  tracking::TrackerConfig separate_config = config;
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+    tracking::TrackerConfig own = config;
+    own.tracked_classes = ClassSet{};
+    own.tracked_classes.insert(static_cast<ObjectClass>(c));
+    own.output_classes = own.tracked_classes;
+    separate_config.per_class.push_back({static_cast<ObjectClass>(c), own});
+  }
+  ASSERT_EQ(tracking::split_by_class(separate_config).size(), kNumTrackingClasses);  // no shared tracker
+  const auto separate = evaluate_config(in.data(), separate_config).result;
   for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
     for (const auto m : {eval::Metric::amota, eval::Metric::mota, eval::Metric::ids}) {
       const double x = full.label_metrics[eval::metric_index(m)][c];
@@ -234,10 +241,26 @@ TEST(SweepCommand, PerClassWritesTheEvaluatedCombination) {
   const auto report = nlohmann::json::parse(read_bytes(out / "best_per_class.json"));
   EXPECT_TRUE(report["per_class_tracking"]["metrics"]["amota"].is_number());
   EXPECT_TRUE(report["single_config"]["metrics"]["amota"].is_number());
+  // best.json is the per-class combination, usable with `track --config`, and its reported metrics are
+  // what tracking with it gives.
   const auto config = tracking::load_config_file((out / kBestConfig).string());
-  EXPECT_EQ(tracking::to_json(config), report["single_config"]["config"]);
+  EXPECT_EQ(config.per_class.size(), kNumTrackingClasses);
+  EXPECT_EQ(tracking::to_json(config), report["per_class_tracking"]["config"]);
   const auto ev = evaluate_config(inputs().data(), config).result;
-  EXPECT_EQ(ev.overall(eval::Metric::amota), report["single_config"]["metrics"]["amota"].get<double>());
+  EXPECT_EQ(ev.overall(eval::Metric::amota), report["per_class_tracking"]["metrics"]["amota"].get<double>());
+  const auto tracks = out / "tracks.json";
+  const auto t = run_cli("track --detections " + (simulated_data() / "detections.json").string() +
+                         " --dataroot " + simulated_data().string() + " --split val --config " +
+                         (out / kBestConfig).string() + " --output " + tracks.string());
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  const auto e = run_cli("eval --results " + tracks.string() + " --dataroot " + simulated_data().string() +
+                         " --version v1.0-trainval --split val --output-dir " + (out / "eval").string());
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  auto text = read_bytes(out / "eval" / "metrics_summary.json");  // the devkit's format writes bare NaN
+  for (std::size_t at; (at = text.find("NaN")) != std::string::npos;) text.replace(at, 3, "null");
+  const auto summary = nlohmann::json::parse(text);
+  EXPECT_NEAR(summary["amota"].get<double>(), report["per_class_tracking"]["metrics"]["amota"].get<double>(),
+              1e-12);
 }
 
 TEST(SweepCommand, BadGridsFailBeforeAnyDataIsRead) {
@@ -259,6 +282,42 @@ TEST(SweepCommand, BadGridsFailBeforeAnyDataIsRead) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("unknown metric"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists("/tmp/unused_sweep_out"));
+}
+
+TEST(SweepCommand, DetectionsOutsideTheSplitAreRefusedUnlessIgnored) {
+  const auto dir = fresh_dir("cli_extra");
+  auto det = nlohmann::json::parse(read_bytes(simulated_data() / "detections.json"));
+  det["results"]["not-a-val-sample"] = nlohmann::json::array();
+  io::write_file_atomically(dir / "det.json", det.dump());
+  const std::string flags = "--detections " + (dir / "det.json").string() + " --dataroot " +
+                            simulated_data().string() + " --split val --grid decay=0.1 --out ";
+  auto r = run_cli("sweep " + flags + (dir / "a").string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("1 samples are not in split val"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "a" / kResultsJsonl));
+  r = run_cli("sweep " + flags + (dir / "b").string() + " --ignore-extra-samples");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+
+  // No detection at all for the split's samples: refused before any configuration runs.
+  nlohmann::json none;
+  none["meta"] = det["meta"];
+  none["results"]["not-a-val-sample"] = det["results"].begin().value();
+  io::write_file_atomically(dir / "none.json", none.dump());
+  r = run_cli("sweep --detections " + (dir / "none.json").string() + " --dataroot " +
+              simulated_data().string() + " --split val --grid decay=0.1 --ignore-extra-samples --out " +
+              (dir / "c").string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("no detections for any sample of split val"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "c" / kResultsCsv));
+}
+
+TEST(SweepCommand, AnOutputPathThatIsAFileIsRefusedBeforeAnyWork) {
+  const auto dir = fresh_dir("cli_outfile");
+  io::write_file_atomically(dir / "file", "x");
+  const auto r = run_cli("sweep " + data_flags() + " --grid decay=0.1 --out " + (dir / "file").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("exists and is not a directory"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("loaded"), std::string::npos) << r.output;
 }
 
 }  // namespace

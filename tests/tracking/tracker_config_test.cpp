@@ -72,5 +72,64 @@ TEST(TrackerConfig, PresetKeyIsAppliedFirstThenOverridden) {
   EXPECT_DOUBLE_EQ(c.decay, 0.1);
 }
 
+TEST(TrackerConfig, PerClassEntriesOverlayTheSharedParametersAndRoundTrip) {
+  const auto j = nlohmann::json::parse(R"({"preset": "cbmot-score", "decay": 0.1,
+      "per_class": {"car": {"decay": 0.3, "max_distance": {"car": 2.5}}, "bus": {}}})");
+  const auto c = apply_config_json({}, j, "test");
+  ASSERT_EQ(c.per_class.size(), 2u);
+  const auto& bus = c.per_class[0].cls == ObjectClass::bus ? c.per_class[0] : c.per_class[1];
+  const auto& car = c.per_class[0].cls == ObjectClass::car ? c.per_class[0] : c.per_class[1];
+  EXPECT_EQ(car.config.decay, 0.3);
+  EXPECT_EQ(car.config.max_distance[class_index(ObjectClass::car)], 2.5);
+  EXPECT_EQ(car.config.score_update, ScoreUpdate::multiplication);  // shared
+  EXPECT_EQ(bus.config.decay, 0.1);                                 // shared, applied before per_class
+  EXPECT_TRUE(car.config.tracked_classes.contains(ObjectClass::car));
+  EXPECT_FALSE(car.config.tracked_classes.contains(ObjectClass::bus));
+  // Printed as differences only, and read back to the same config.
+  const auto printed = to_json(c);
+  EXPECT_EQ(printed["per_class"]["car"],
+            nlohmann::json::parse(R"({"decay": 0.3, "max_distance": {"car": 2.5}})"));
+  EXPECT_EQ(printed["per_class"]["bus"], nlohmann::json::object());
+  EXPECT_EQ(to_json(apply_config_json({}, printed, "again")), printed);
+}
+
+TEST(TrackerConfig, SharedParametersSetLaterApplyToEveryClassOfItsOwn) {
+  auto c = apply_config_json(
+      {}, nlohmann::json::parse(R"({"preset": "cbmot-score", "per_class": {"car": {"decay": 0.3}}})"),
+      "test");
+  set_parameter(c, "score_update", "max");
+  set_parameter(c, "decay", "0.05");
+  ASSERT_EQ(c.per_class.size(), 1u);
+  EXPECT_EQ(c.per_class[0].config.score_update, ScoreUpdate::max);
+  EXPECT_EQ(c.per_class[0].config.decay, 0.05);  // a flag overrides everywhere
+  EXPECT_EQ(c.decay, 0.05);
+}
+
+TEST(TrackerConfig, SplitByClassGivesTheSharedTrackerThenOnePerClass) {
+  const auto c = apply_config_json(
+      {}, nlohmann::json::parse(R"({"preset": "cbmot-score", "per_class": {"car": {"decay": 0.3}}})"),
+      "test");
+  const auto trackers = split_by_class(c);
+  ASSERT_EQ(trackers.size(), 2u);
+  EXPECT_FALSE(trackers[0].tracked_classes.contains(ObjectClass::car));
+  EXPECT_TRUE(trackers[0].tracked_classes.contains(ObjectClass::barrier));
+  EXPECT_FALSE(trackers[0].output_classes.contains(ObjectClass::car));
+  EXPECT_EQ(trackers[1].decay, 0.3);
+  EXPECT_EQ(split_by_class(*preset("centerpoint")).size(), 1u);
+}
+
+TEST(TrackerConfig, PerClassEntriesThatCannotWorkAreErrors) {
+  const char* bad[] = {
+      R"({"per_class": {"barrier": {}}})",                        // not written
+      R"({"per_class": {"plane": {}}})",                          // not a class
+      R"({"per_class": {"car": {"tracked_classes": ["bus"]}}})",  // classes are fixed per entry
+      R"({"per_class": {"car": {"max_boxes_per_sample": 10}}})",  // one limit per sample
+      R"({"per_class": {"car": {"decay": 2}}})",                  // out of range
+      R"({"per_class": ["car"]})",
+  };
+  for (const char* text : bad)
+    EXPECT_THROW(apply_config_json({}, nlohmann::json::parse(text), "t"), ConfigError) << text;
+}
+
 }  // namespace
 }  // namespace scoretrack::tracking

@@ -13,7 +13,9 @@
 namespace scoretrack::eval {
 
 // numpy's einsum("ij,ij->i"): no fused multiply-add (the build uses -ffp-contract=off).
-inline double squared_norm(double x, double y) { return x * x + y * y; }
+inline double squared_norm(double x, double y) {
+  return x * x + y * y;
+}
 
 enum class ProductKernel { dot, gemv, gemm };
 

@@ -29,6 +29,11 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Checks before any work that outputs can be written under `dir` (created later if missing), so that a
+// long run cannot fail at its end: a ConfigError naming `flag` if the path or an ancestor is a file, or
+// the nearest existing directory is not writable.
+void check_output_directory(const std::filesystem::path& dir, std::string_view flag);
+
 // Writes a whole small file atomically.
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes);
 

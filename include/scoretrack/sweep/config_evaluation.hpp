@@ -36,14 +36,6 @@ eval::TrackingResults track_in_memory(const DetectionStore& detections, const tr
                                       tracking::TrackRunStats* stats = nullptr,
                                       const std::string& id_prefix = "");
 
-// Tracks each class with its own config (tracked and written classes reduced to that class; class gating
-// makes this the same as that class's part of a full run) and merges the outputs per sample. Ids are
-// prefixed by the class index so they stay distinct; a sample over `max_boxes_per_sample` keeps its
-// highest scores, as the FrameLoop does.
-eval::TrackingResults track_classes_separately(const DetectionStore& detections,
-                                               const std::map<ObjectClass, tracking::TrackerConfig>& configs,
-                                               std::size_t max_boxes_per_sample);
-
 // validate_tracking_results + the evaluation; `results` is consumed so its memory is freed before the
 // metric runs (eval::evaluate's two steps, done here one after the other). Single-threaded when
 // eval_threads == 1, which sweeps use so that jobs do not oversubscribe the cores.

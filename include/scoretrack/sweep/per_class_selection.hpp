@@ -1,11 +1,11 @@
 #pragma once
 // --per-class: with class gating every class is tracked independently and AMOTA is the mean of the
-// per-class AMOTAs, so each class can take the parameters that are best for it. A TrackerConfig can
-// only vary max_distance per class; every other parameter (decay, score_update, thresholds, ...) is
-// shared. Two combinations are therefore built, and both are evaluated, never assumed:
-//  - per-class tracking: each class tracked with its own best row's config, outputs merged;
-//  - a single config: the overall best row, with each class's max_distance.<class> taken from the row
-//    that is best for that class among the rows agreeing with it on every other parameter.
+// per-class AMOTAs, so each class can take the parameters that are best for it. Two combinations are
+// built, and both are evaluated, never assumed:
+//  - the per-class config (best.json): the overall best row with a per_class entry for every written
+//    class holding that class's best row, so `track --config best.json` tracks each class on its own;
+//  - a single shared config: the overall best row, with each class's max_distance.<class> taken from the
+//    row that is best for that class among the rows agreeing with it on every other parameter.
 #include <array>
 #include <map>
 #include <optional>
@@ -32,12 +32,18 @@ std::array<std::size_t, kNumTrackingClasses> best_rows_per_class(const std::vect
 tracking::TrackerConfig combine_max_distance(const std::vector<SweepRow>& rows, std::size_t best,
                                              eval::Metric metric, const tracking::TrackerConfig& base);
 
+// The per-class combination: rows[best]'s config with per_class entries from rows[class_rows[c]].
+tracking::TrackerConfig combine_per_class(const std::vector<SweepRow>& rows,
+                                          const std::array<std::size_t, kNumTrackingClasses>& class_rows,
+                                          std::size_t best, const tracking::TrackerConfig& base);
+
 // The tracker config of a row (its stored effective config over `base`).
 tracking::TrackerConfig row_config(const SweepRow& row, const tracking::TrackerConfig& base);
 
 struct PerClassOutcome {
   std::array<std::size_t, kNumTrackingClasses> class_rows{};  // positions in rows
-  eval::EvalResult per_class_tracking;                        // each class with its own config, evaluated
+  tracking::TrackerConfig per_class_config;                   // written to best.json
+  eval::EvalResult per_class_tracking;                        // per_class_config, evaluated
   tracking::TrackerConfig single_config;
   eval::EvalResult single_config_result;  // evaluated
 };

@@ -35,8 +35,9 @@ struct TrackRunStats {
 // Receives each frame's written boxes (e.g. to write a file, or to feed an in-memory evaluation).
 using FrameSink = std::function<void(const io::Frame& frame, std::span<const TrackOutput> boxes)>;
 
-// The per-frame loop: resets at scene starts, computes the lag, steps the tracker, applies the
-// per-sample box limit (highest scores kept) and hands the boxes to the sink. Frames are pushed in order.
+// The per-frame loop: resets at scene starts, computes the lag, steps the tracker (one per
+// split_by_class entry, their outputs concatenated and their ids kept apart), applies the per-sample box
+// limit (highest scores kept) and hands the boxes to the sink. Frames are pushed in order.
 class FrameLoop {
  public:
   FrameLoop(const TrackerConfig& config, FrameSink sink);
@@ -44,7 +45,8 @@ class FrameLoop {
   const TrackRunStats& stats() const { return stats_; }
 
  private:
-  PointTracker tracker_;
+  std::vector<PointTracker> trackers_;
+  std::vector<TrackOutput> merged_;
   FrameSink sink_;
   std::size_t limit_;
   double last_timestamp_ = 0;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -19,6 +20,8 @@ enum class AssociationMethod { greedy, hungarian };
 // Floating-point flavour of the velocity back-projection: CenterPoint adds in float64 and rounds once to
 // float32; CBMOT rounds centre and offset to float32 first and adds in float32.
 enum class Backprojection { centerpoint, cbmot };
+
+struct ClassTrackerConfig;
 
 struct TrackerConfig {
   ClassSet tracked_classes = ClassSet::tracking();
@@ -41,7 +44,21 @@ struct TrackerConfig {
   std::optional<double> detection_threshold;
 
   int max_boxes_per_sample = 500;
+
+  // Classes tracked by a tracker of their own, as if each were the only tracked class, with its own
+  // parameters (what `sweep --per-class` selects); the other classes share the parameters above. In JSON:
+  // "per_class": {"car": {"decay": 0.1}, ...}, each entry the keys that differ from the shared ones.
+  std::vector<ClassTrackerConfig> per_class;
 };
+
+struct ClassTrackerConfig {
+  ObjectClass cls = ObjectClass::car;
+  TrackerConfig config;  // tracked_classes = output_classes = {cls}; per_class empty
+};
+
+// The trackers a config asks for: the shared one (classes with a per_class entry removed; absent when it
+// would write nothing) followed by one per per_class entry, in the entries' order.
+std::vector<TrackerConfig> split_by_class(const TrackerConfig& config);
 
 // The presets shipped in configs/: "centerpoint", "cbmot-count", "cbmot-score".
 std::optional<TrackerConfig> preset(std::string_view name);
