@@ -13,5 +13,5 @@ if [[ -z "$bin" ]]; then
     cmake --build "$build_dir" --target scoretrack  # repeat to show the errors
   bin=$build_dir/scoretrack
 fi
-"$bin" simulate --out "$root/data_samples" --scenes 4 --seed 2026 --version v1.0-trainval --split val \
+"$bin" simulate --out "$root/data_samples" --scenes 4 --seed 2028 --version v1.0-trainval --split val \
   --samples-per-scene 40 --boxes-per-sample 50 --difficulty nuscenes
