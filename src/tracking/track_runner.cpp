@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <charconv>
+#include <exception>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <thread>
 #include <unordered_set>
 
+#include "scoretrack/core/bounded_queue.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/io/tracking_writer.hpp"
 
@@ -98,6 +101,19 @@ std::string output_meta_json(const std::optional<std::string>& detection_meta,
   return text + "}";
 }
 
+namespace {
+
+struct ParsedFrame {
+  std::size_t index = 0;
+  bool found = false;
+  std::vector<Box> boxes;
+};
+
+// Thrown into the reader's scan when the tracking thread has failed, to stop reading.
+struct TrackingStopped {};
+
+}  // namespace
+
 TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::path& detections,
                          const std::vector<io::Frame>& frames, const std::filesystem::path& output,
                          const TrackRunOptions& options) {
@@ -106,15 +122,45 @@ TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::pat
   for (const auto& f : frames) frame_tokens.insert(f.token);
 
   std::optional<io::TrackingWriter> writer;
+  writer.emplace(output);
   auto sink = [&](const io::Frame& frame, std::span<const TrackOutput> written) {
     writer->write_sample(frame.token, written);
   };
   FrameLoop loop(config, sink);
-  std::vector<Box> boxes;
+
+  // Three stages on their own threads: this one reads and parses, `tracking` runs the frame loop, the
+  // writer formats and writes. Bounded queues keep memory flat; frame buffers are recycled.
+  BoundedQueue<ParsedFrame> parsed_frames(32);
+  BoundedQueue<std::vector<Box>> free_buffers(40);
+  std::exception_ptr tracking_error;
+  std::thread tracking([&] {
+    try {
+      while (auto f = parsed_frames.pop()) {
+        loop.process(frames[f->index], f->boxes, f->found);
+        free_buffers.push(std::move(f->boxes));
+      }
+    } catch (...) {
+      tracking_error = std::current_exception();
+      parsed_frames.abort();
+      free_buffers.abort();
+    }
+  });
+  struct JoinOnExit {  // if reading fails, stop the tracking thread before the error propagates
+    BoundedQueue<ParsedFrame>& queue;
+    std::thread& thread;
+    ~JoinOnExit() {
+      if (thread.joinable()) {
+        queue.abort();
+        thread.join();
+      }
+    }
+  } join_on_exit{parsed_frames, tracking};
+
   std::size_t next = 0;
   auto run_frame = [&](std::span<const io::SubmissionBox> parsed, bool found) {
+    std::vector<Box> boxes = free_buffers.try_pop().value_or(std::vector<Box>{});
     boxes.assign(parsed.begin(), parsed.end());
-    loop.process(frames[next], boxes, found);
+    if (!parsed_frames.push({next, found, std::move(boxes)})) throw TrackingStopped{};
     ++next;
     if (options.progress) options.progress(next, frames.size());
   };
@@ -133,21 +179,27 @@ TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::pat
     run_frame(parsed, true);
   };
 
-  writer.emplace(output);
-  io::SubmissionReader reader(detections, io::SubmissionReaderOptions{.kind = io::SubmissionKind::detection},
-                              visitor);
+  std::optional<io::SubmissionReader> reader;
   std::size_t extra = 0;
-  for (const auto& s : reader.samples()) extra += frame_tokens.count(s.token) ? 0 : 1;
-  for (; next < frames.size();) {
-    const auto* slice = reader.find(frames[next].token);
-    if (slice)
-      run_frame(reader.read(*slice), true);
-    else
-      run_frame({}, false);
+  try {
+    reader.emplace(detections, io::SubmissionReaderOptions{.kind = io::SubmissionKind::detection}, visitor);
+    for (const auto& s : reader->samples()) extra += frame_tokens.count(s.token) ? 0 : 1;
+    for (; next < frames.size();) {
+      const auto* slice = reader->find(frames[next].token);
+      if (slice)
+        run_frame(reader->read(*slice), true);
+      else
+        run_frame({}, false);
+    }
+  } catch (const TrackingStopped&) {
+    // tracking_error is rethrown below
   }
+  parsed_frames.close();
+  tracking.join();
+  if (tracking_error) std::rethrow_exception(tracking_error);
   TrackRunStats stats = loop.stats();
   stats.extra_samples = extra;
-  writer->finish(output_meta_json(reader.meta_json(), options.meta_overrides, detections.string()));
+  writer->finish(output_meta_json(reader->meta_json(), options.meta_overrides, detections.string()));
   return stats;
 }
 
