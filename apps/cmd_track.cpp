@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -91,6 +92,11 @@ void run_track(const TrackArgs& a) {
     if (a.output.empty()) return;
   }
   if (a.detections.empty() || a.output.empty()) throw ConfigError("track needs --detections and --output");
+  {
+    const auto parent = std::filesystem::path(a.output).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent))
+      throw ConfigError("--output " + a.output + ": directory " + parent.string() + " does not exist");
+  }
   for (std::size_t i = 0; i < kNumDetectionClasses && !a.output_classes.empty(); ++i) {
     const auto cls = static_cast<ObjectClass>(i);
     if (config.output_classes.contains(cls) && !config.tracked_classes.contains(cls)) {
