@@ -261,6 +261,7 @@ ClassMetricData ClassEvaluation::assemble(const std::vector<ThresholdMetrics>& r
       values.assign(nt, kNaN);
     } else if (runs.empty()) {
       double worst = cfg_->metric_worst[k];
+      md.integral[k] = cfg_->metric_worst_is_integer[k];
       if (worst == -1) {
         if (metric == Metric::ml)
           worst = static_cast<double>(gt_track_count_);
@@ -272,8 +273,15 @@ ClassMetricData ClassEvaluation::assemble(const std::vector<ThresholdMetrics>& r
           throw ConfigError("metric_worst." + std::string(metric_name(metric)) +
                             " = -1 has no special meaning");
       }
+      if (cfg_->metric_worst[k] == -1) md.integral[k] = !std::isnan(worst);  // len() and counts are ints
       values.assign(nt, worst);
     } else {
+      // motmetrics' counts are int64 columns; NaN padding for unreached recall targets makes them float.
+      const bool count = metric == Metric::gt || metric == Metric::mt || metric == Metric::ml ||
+                         metric == Metric::tp || metric == Metric::fp || metric == Metric::fn ||
+                         metric == Metric::ids || metric == Metric::frag;
+      md.integral[k] = count && std::none_of(thresholds_.begin(), thresholds_.end(),
+                                             [](double th) { return std::isnan(th); });
       values.assign(nt, kNaN);
       for (std::size_t t = 0; t < nt; ++t) {
         if (std::isnan(thresholds_[t])) continue;

@@ -155,8 +155,9 @@ EvalConfig eval_config_from_json(const nlohmann::ordered_json& j, const std::str
   for (const auto& [name, value] : worst.items()) {
     const auto it = std::find(kMetricNames.begin(), kMetricNames.end(), name);
     if (it == kMetricNames.end()) fail(source, "metric_worst." + name, "unknown metric");
-    cfg.metric_worst[static_cast<std::size_t>(it - kMetricNames.begin())] =
-        number(value, source, "metric_worst." + name);
+    const auto k = static_cast<std::size_t>(it - kMetricNames.begin());
+    cfg.metric_worst[k] = number(value, source, "metric_worst." + name);
+    cfg.metric_worst_is_integer[k] = value.is_number_integer();
   }
   for (const auto name : kMetricNames) {
     if (!worst.contains(std::string(name))) fail(source, "metric_worst." + std::string(name), "missing key");

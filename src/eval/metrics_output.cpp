@@ -22,7 +22,7 @@ void append_key(std::string& out, std::string_view key, int level, bool first) {
   out.append(": ");
 }
 
-void append_array(std::string& out, const std::vector<double>& values, int level) {
+void append_array(std::string& out, const std::vector<double>& values, int level, bool integral = false) {
   if (values.empty()) {
     out.append("[]");
     return;
@@ -31,7 +31,10 @@ void append_array(std::string& out, const std::vector<double>& values, int level
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i) out.push_back(',');
     append_newline_indent(out, level + 1);
-    out.append(python_float(values[i]));
+    if (integral && std::isfinite(values[i]))
+      out.append(std::to_string(static_cast<long long>(values[i])));
+    else
+      out.append(python_float(values[i]));
   }
   append_newline_indent(out, level);
   out.push_back(']');
@@ -124,7 +127,7 @@ std::string metrics_details_json(const EvalResult& r) {
     append_array(out, md.recall_hypo, 2);
     for (const Metric m : kDetailMetrics) {
       append_key(out, metric_name(m), 2, false);
-      append_array(out, md[m], 2);
+      append_array(out, md[m], 2, md.integral[metric_index(m)]);
     }
     append_newline_indent(out, 1);
     out.push_back('}');

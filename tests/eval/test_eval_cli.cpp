@@ -72,6 +72,11 @@ TEST(EvalCli, WritesTheDevkitFilesAndPrintsTheTable) {
   const std::string details = slurp(dir.path() / "out" / "metrics_details.json");
   EXPECT_EQ(details.rfind("{\n  \"bicycle\": {\n    \"confidence\": [\n      0.6,", 0), 0u)
       << details.substr(0, 100);
+  // numpy dtypes as the devkit serialises them: bicycle reaches every recall target, so its counts stay
+  // int64 ("gt": 4) while rates are floats ("faf": 0.0).
+  const auto bicycle = details.substr(0, details.find("\"bus\""));
+  EXPECT_NE(bicycle.find("\"gt\": [\n      4,"), std::string::npos) << bicycle;
+  EXPECT_NE(bicycle.find("\"faf\": [\n      0.0,"), std::string::npos) << bicycle;
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "metrics_per_scene.json"));
   EXPECT_NE(r.out.find("Per-class results:"), std::string::npos);
   EXPECT_NE(

@@ -182,6 +182,11 @@ TEST(WorkedExamples, NoUsablePredictionGivesTheWorstValues) {
     EXPECT_EQ(car(r, Metric::lgd), 20);
     const auto& md = r.details[class_index(ObjectClass::car)];
     for (double v : md.recall_hypo) EXPECT_TRUE(std::isnan(v));
+    // numpy dtypes of the devkit's [worst] * n lists: ints where the config or len() gives an int.
+    for (const auto m : {Metric::gt, Metric::fn, Metric::ml, Metric::faf, Metric::tid, Metric::lgd})
+      EXPECT_TRUE(md.integral[metric_index(m)]) << metric_name(m);
+    for (const auto m : {Metric::mota, Metric::motp, Metric::tp, Metric::mt, Metric::fp, Metric::ids})
+      EXPECT_FALSE(md.integral[metric_index(m)]) << metric_name(m);
     // NaN FP/IDS/FRAG add nothing to the sums.
     EXPECT_EQ(r.overall(Metric::fp), 0.0);
   }

@@ -17,6 +17,9 @@ struct ClassMetricData {
   std::vector<double> confidence;
   std::vector<double> recall_hypo;
   std::array<std::vector<double>, kNumMetrics> metrics;
+  // numpy's dtype of each array in the devkit: integer counts stay int64 unless NaN padding made them
+  // float; metrics_details.json then writes 4, not 4.0.
+  std::array<bool, kNumMetrics> integral{};
   const std::vector<double>& operator[](Metric m) const { return metrics[metric_index(m)]; }
 };
 

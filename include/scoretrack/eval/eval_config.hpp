@@ -48,6 +48,8 @@ struct EvalConfig {
   std::size_t max_boxes_per_sample = 500;
   std::size_t num_thresholds = 40;
   std::array<double, kNumMetrics> metric_worst{};  // by Metric index; -1 = "computed specially"
+  // Whether each metric_worst value is a JSON integer: the devkit's details then hold ints ("faf": 500).
+  std::array<bool, kNumMetrics> metric_worst_is_integer{};
   // The config object as read, kept for the "cfg" entry of metrics_summary.json (values as written).
   nlohmann::ordered_json source;
 };
