@@ -94,8 +94,11 @@ void run_track(const TrackArgs& a) {
   if (a.detections.empty() || a.output.empty()) throw ConfigError("track needs --detections and --output");
   {
     const auto parent = std::filesystem::path(a.output).parent_path();
+    if (std::filesystem::is_directory(a.output))
+      throw ConfigError("--output " + a.output + " is a directory");
     if (!parent.empty() && !std::filesystem::is_directory(parent))
-      throw ConfigError("--output " + a.output + ": directory " + parent.string() + " does not exist");
+      throw ConfigError("--output " + a.output + ": " + parent.string() +
+                        (std::filesystem::exists(parent) ? " is not a directory" : " does not exist"));
   }
   for (std::size_t i = 0; i < kNumDetectionClasses && !a.output_classes.empty(); ++i) {
     const auto cls = static_cast<ObjectClass>(i);

@@ -84,6 +84,7 @@ tracking::TrackerConfig row_config(const SweepRow& row, const tracking::TrackerC
 tracking::TrackerConfig combine_max_distance(const std::vector<SweepRow>& rows, std::size_t best,
                                              eval::Metric metric, const tracking::TrackerConfig& base) {
   tracking::TrackerConfig combined = row_config(rows[best], base);
+  combined.per_class.clear();  // one shared tracker, by definition
   for (const auto& [name, value] : rows[best].params) {
     if (!is_gate(name)) continue;
     const auto cls = parse_class(name.substr(13));
@@ -109,7 +110,11 @@ tracking::TrackerConfig combine_per_class(const std::vector<SweepRow>& rows,
   for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
     const auto cls = static_cast<ObjectClass>(c);
     if (!combined.output_classes.contains(cls)) continue;
-    tracking::TrackerConfig own = row_config(rows[class_rows[c]], base);
+    const tracking::TrackerConfig row = row_config(rows[class_rows[c]], base);
+    // The row measured this class with its own entry when it had one (a base config with per_class).
+    tracking::TrackerConfig own = row;
+    for (const auto& e : row.per_class)
+      if (e.cls == cls) own = e.config;
     own.per_class.clear();
     own.tracked_classes = ClassSet{};
     own.tracked_classes.insert(cls);

@@ -179,7 +179,6 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
     for (const auto& [name, overrides] : per_class->items()) {
       const std::string place = "per_class." + name;
       const auto cls = class_or_throw(name, source, "per_class");
-      if (!c.output_classes.contains(cls)) bad(source, place, "not an output class");
       if (!overrides.is_object()) bad(source, place, "expected an object {parameter: value}");
       for (const char* k :
            {"preset", "per_class", "tracked_classes", "output_classes", "max_boxes_per_sample"}) {
@@ -330,7 +329,11 @@ void validate(const TrackerConfig& c) {
   auto fail = [](const std::string& what) { throw ConfigError("invalid tracker config: " + what); };
   ClassSet with_own;
   for (const auto& e : c.per_class) {
-    if (with_own.contains(e.cls)) fail("per_class lists " + std::string(class_name(e.cls)) + " twice");
+    const std::string name(class_name(e.cls));
+    if (with_own.contains(e.cls)) fail("per_class lists " + name + " twice");
+    // Also after --classes / --output-classes changed the shared lists: an entry must stay meaningful.
+    if (!c.output_classes.contains(e.cls) || !c.tracked_classes.contains(e.cls))
+      fail("per_class." + name + ": " + name + " is not a tracked output class");
     with_own.insert(e.cls);
     if (!e.config.per_class.empty()) fail("per_class entries cannot have per_class entries");
     validate(e.config);

@@ -178,6 +178,7 @@ TEST(TrackCommand, ContradictoryOrIgnoredOptionsAreRefusedWithExitCode2) {
       {s.args("centerpoint", out) + " --meta use_sonar=true", "not a nuScenes meta key"},
       {s.args("centerpoint", out) + " --no-such-flag", "no-such-flag"},
       {s.args("centerpoint", (s.dir.path() / "missing" / "t.json").string()), "does not exist"},
+      {s.args("centerpoint", s.dir.path().string()), "is a directory"},
       {"track --dataroot " + s.dir.path().string() + " --split val --scenes a --detections " +
            s.detections.string() + " --output " + out,
        "either --split or --scenes"},

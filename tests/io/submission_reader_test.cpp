@@ -203,11 +203,11 @@ TEST(SubmissionReader, NumericTrackingIdsAreKeptApartFromStringIds) {
            R"("velocity": [0, 0], "tracking_id": )" +
            id + R"(, "tracking_name": "car", "tracking_score": 0.5})";
   };
-  const auto path = dir.write("t.json", file_with(box("7") + "," + box(R"("7")") + "," + box("7")));
+  const auto path = dir.write("t.json", file_with(box("7") + "," + box(R"("7")") + "," + box("7.0")));
   SubmissionReader r(path, {.kind = SubmissionKind::tracking});
   const auto b = r.read(r.samples()[0]);
   ASSERT_EQ(b.size(), 3u);
-  EXPECT_EQ(b[0].tracking_id, b[2].tracking_id);
+  EXPECT_EQ(b[0].tracking_id, b[2].tracking_id);  // 7 == 7.0 as Python dict keys
   EXPECT_NE(b[0].tracking_id, b[1].tracking_id);
   EXPECT_EQ(b[1].tracking_id, "7");
   const auto bad = dir.write("b.json", file_with(box("[7]")));

@@ -129,6 +129,12 @@ TEST(TrackerConfig, PerClassEntriesThatCannotWorkAreErrors) {
   };
   for (const char* text : bad)
     EXPECT_THROW(apply_config_json({}, nlohmann::json::parse(text), "t"), ConfigError) << text;
+  // Also when a later flag takes the class out of the written or tracked classes.
+  auto c = apply_config_json(
+      {}, nlohmann::json::parse(R"({"preset": "cbmot-score", "per_class": {"pedestrian": {"decay": 0.1}}})"),
+      "t");
+  EXPECT_THROW(set_parameter(c, "output_classes", "car"), ConfigError);
+  EXPECT_THROW(set_parameter(c, "tracked_classes", "car,bus"), ConfigError);
 }
 
 }  // namespace
