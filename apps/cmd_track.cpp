@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -10,6 +9,7 @@
 #include "commands.hpp"
 #include "progress.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/frames.hpp"
 #include "scoretrack/io/splits.hpp"
 #include "scoretrack/tracking/track_runner.hpp"
@@ -92,14 +92,7 @@ void run_track(const TrackArgs& a) {
     if (a.output.empty()) return;
   }
   if (a.detections.empty() || a.output.empty()) throw ConfigError("track needs --detections and --output");
-  {
-    const auto parent = std::filesystem::path(a.output).parent_path();
-    if (std::filesystem::is_directory(a.output))
-      throw ConfigError("--output " + a.output + " is a directory");
-    if (!parent.empty() && !std::filesystem::is_directory(parent))
-      throw ConfigError("--output " + a.output + ": " + parent.string() +
-                        (std::filesystem::exists(parent) ? " is not a directory" : " does not exist"));
-  }
+  io::check_output_file(a.output, "--output");
   for (std::size_t i = 0; i < kNumDetectionClasses && !a.output_classes.empty(); ++i) {
     const auto cls = static_cast<ObjectClass>(i);
     if (config.output_classes.contains(cls) && !config.tracked_classes.contains(cls)) {

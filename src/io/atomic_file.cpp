@@ -101,4 +101,14 @@ void check_output_directory(const std::filesystem::path& dir, std::string_view f
   if (::access(p.c_str(), W_OK) != 0) fail(p.string() + " is not writable: " + std::strerror(errno));
 }
 
+void check_output_file(const std::filesystem::path& file, std::string_view flag) {
+  const auto fail = [&](const std::string& why) {
+    throw ConfigError(std::string(flag) + " " + file.string() + ": " + why);
+  };
+  if (std::filesystem::is_directory(file)) fail("is a directory");
+  const auto parent = file.parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent))
+    fail(parent.string() + (std::filesystem::exists(parent) ? " is not a directory" : " does not exist"));
+}
+
 }  // namespace scoretrack::io

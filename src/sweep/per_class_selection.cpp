@@ -115,10 +115,7 @@ tracking::TrackerConfig combine_per_class(const std::vector<SweepRow>& rows,
     tracking::TrackerConfig own = row;
     for (const auto& e : row.per_class)
       if (e.cls == cls) own = e.config;
-    own.per_class.clear();
-    own.tracked_classes = ClassSet{};
-    own.tracked_classes.insert(cls);
-    own.output_classes = own.tracked_classes;
+    own = tracking::class_only(std::move(own), cls);
     own.max_boxes_per_sample = combined.max_boxes_per_sample;
     combined.per_class.push_back({cls, std::move(own)});
   }

@@ -1,5 +1,7 @@
 #include "scoretrack/tracking/tracker_config.hpp"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -54,6 +56,14 @@ int integer(const nlohmann::json& j, const std::string& source, std::string_view
 std::optional<double> threshold(const nlohmann::json& j, const std::string& source, std::string_view key) {
   if (j.is_null()) return std::nullopt;
   return number(j, source, key);
+}
+
+// Keys that hold for the whole output and so never differ per class.
+constexpr std::array<const char*, 3> kWholeOutputKeys = {"tracked_classes", "output_classes",
+                                                         "max_boxes_per_sample"};
+
+bool is_whole_output_key(std::string_view key) {
+  return std::find(kWholeOutputKeys.begin(), kWholeOutputKeys.end(), key) != kWholeOutputKeys.end();
 }
 
 std::string text(const nlohmann::json& j, const std::string& source, std::string_view key) {
@@ -180,34 +190,35 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
       const std::string place = "per_class." + name;
       const auto cls = class_or_throw(name, source, "per_class");
       if (!overrides.is_object()) bad(source, place, "expected an object {parameter: value}");
-      for (const char* k :
-           {"preset", "per_class", "tracked_classes", "output_classes", "max_boxes_per_sample"}) {
-        if (overrides.contains(k)) bad(source, place + "." + k, "cannot differ per class");
+      for (const auto& [k, unused] : overrides.items()) {
+        if (k == "preset" || k == "per_class" || is_whole_output_key(k))
+          bad(source, place + "." + k, "cannot differ per class");
       }
-      ClassTrackerConfig e{cls, apply_config_json(shared, overrides, source + " " + place)};
-      e.config.tracked_classes = ClassSet{};
-      e.config.tracked_classes.insert(cls);
-      e.config.output_classes = e.config.tracked_classes;
-      entries.push_back(std::move(e));
+      entries.push_back({cls, class_only(apply_config_json(shared, overrides, source + " " + place), cls)});
     }
   } else {
     // Shared keys set later (flags, grids) apply to every class's own tracker too.
+    nlohmann::json shared_keys = j;
+    shared_keys.erase("preset");
+    shared_keys.erase("description");
+    for (const char* k : kWholeOutputKeys) shared_keys.erase(k);
     for (auto& e : c.per_class) {
-      nlohmann::json shared_keys = j;
-      for (const char* k :
-           {"preset", "description", "tracked_classes", "output_classes", "max_boxes_per_sample"})
-        shared_keys.erase(k);
-      if (!shared_keys.empty()) {
-        const ClassSet only = e.config.tracked_classes;
-        e.config = apply_config_json(e.config, shared_keys, source);
-        e.config.tracked_classes = e.config.output_classes = only;
-      }
+      if (!shared_keys.empty())
+        e.config = class_only(apply_config_json(e.config, shared_keys, source), e.cls);
     }
     entries = std::move(c.per_class);
   }
   c.per_class = std::move(entries);
   validate(c);
   return c;
+}
+
+TrackerConfig class_only(TrackerConfig config, ObjectClass cls) {
+  config.per_class.clear();
+  config.tracked_classes = ClassSet{};
+  config.tracked_classes.insert(cls);
+  config.output_classes = config.tracked_classes;
+  return config;
 }
 
 std::vector<TrackerConfig> split_by_class(const TrackerConfig& config) {
@@ -274,7 +285,7 @@ nlohmann::json to_json(const TrackerConfig& c) {
       const nlohmann::json own = to_json(e.config);
       nlohmann::json diff = nlohmann::json::object();
       for (const auto& [key, value] : own.items()) {
-        if (key == "tracked_classes" || key == "output_classes" || key == "max_boxes_per_sample") continue;
+        if (is_whole_output_key(key)) continue;
         if (key == "max_distance") {
           const double d = e.config.max_distance[class_index(e.cls)];
           if (d != c.max_distance[class_index(e.cls)])

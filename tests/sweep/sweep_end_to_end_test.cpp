@@ -103,11 +103,8 @@ TEST(PerClass, TrackingEveryClassOnItsOwnWithOneConfigEqualsTheFullRun) {
   const auto full = evaluate_config(in.data(), config).result;
   tracking::TrackerConfig separate_config = config;
   for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
-    tracking::TrackerConfig own = config;
-    own.tracked_classes = ClassSet{};
-    own.tracked_classes.insert(static_cast<ObjectClass>(c));
-    own.output_classes = own.tracked_classes;
-    separate_config.per_class.push_back({static_cast<ObjectClass>(c), own});
+    const auto cls = static_cast<ObjectClass>(c);
+    separate_config.per_class.push_back({cls, tracking::class_only(config, cls)});
   }
   ASSERT_EQ(tracking::split_by_class(separate_config).size(), kNumTrackingClasses);  // no shared tracker
   const auto separate = evaluate_config(in.data(), separate_config).result;

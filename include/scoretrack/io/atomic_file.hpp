@@ -34,6 +34,10 @@ class AtomicFile {
 // the nearest existing directory is not writable.
 void check_output_directory(const std::filesystem::path& dir, std::string_view flag);
 
+// The same for one output file (AtomicFile needs its directory to exist): a ConfigError naming `flag` if
+// `file` is a directory or its directory does not exist.
+void check_output_file(const std::filesystem::path& file, std::string_view flag);
+
 // Writes a whole small file atomically.
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes);
 

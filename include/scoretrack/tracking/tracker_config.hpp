@@ -56,6 +56,9 @@ struct ClassTrackerConfig {
   TrackerConfig config;  // tracked_classes = output_classes = {cls}; per_class empty
 };
 
+// `config` as the tracker of `cls` alone: tracked and output classes {cls}, no per_class entries.
+TrackerConfig class_only(TrackerConfig config, ObjectClass cls);
+
 // The trackers a config asks for: the shared one (classes with a per_class entry removed; absent when it
 // would write nothing) followed by one per per_class entry, in the entries' order.
 std::vector<TrackerConfig> split_by_class(const TrackerConfig& config);
