@@ -485,15 +485,11 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
           // The devkit takes any JSON value as an id; a number stays distinct from the string of its digits.
           if (!v.is_number()) fail_box("\"tracking_id\" must be a string or a number");
           // Python's dicts equate 7 with 7.0 (and 0 with -0.0): integral values get one spelling.
+          std::string text = simdjson::minify(v);
           double d = 0;
-          std::string text;
-          if (v.is_int64() || v.is_uint64()) {
-            text = simdjson::minify(v);
-          } else if (!v.get_double().get(d) && d == std::trunc(d) && std::abs(d) < 9e15) {
+          if (!v.is_int64() && !v.is_uint64() && !v.get_double().get(d) && d == std::trunc(d) &&
+              std::abs(d) < 9e15)
             text = std::to_string(static_cast<std::int64_t>(d));
-          } else {
-            text = simdjson::minify(v);
-          }
           impl.non_string_ids.push_back("\x01" + text);
           box.tracking_id = impl.non_string_ids.back();
         }
