@@ -18,12 +18,12 @@ namespace scoretrack::tracking {
 
 FrameLoop::FrameLoop(const TrackerConfig& config, FrameSink sink)
     : sink_(std::move(sink)), limit_(static_cast<std::size_t>(config.max_boxes_per_sample)) {
-  for (auto& c : split_by_class(config)) trackers_.emplace_back(std::move(c));
+  for (const auto& c : split_by_class(config)) trackers_.push_back(make_tracker(c));
 }
 
 void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool found) {
   if (frame.first) {
-    for (auto& t : trackers_) t.reset();
+    for (auto& t : trackers_) t->reset();
     last_timestamp_ = frame.timestamp;
     ++stats_.scenes;
   }
@@ -34,12 +34,12 @@ void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool 
   // Every tracker sees the whole frame (an empty frame ends all tracklets, as in the references).
   const std::vector<TrackOutput>* stepped = &merged_;
   if (trackers_.size() == 1) {
-    stepped = &trackers_.front().step(dets, lag);
+    stepped = &trackers_.front()->step(dets, lag);
   } else {
     merged_.clear();
     const std::uint64_t n = trackers_.size();
     for (std::uint64_t k = 0; k < n; ++k) {
-      for (TrackOutput o : trackers_[k].step(dets, lag)) {
+      for (TrackOutput o : trackers_[k]->step(dets, lag)) {
         o.id = o.id * n + k;  // ids of different trackers never collide
         merged_.push_back(o);
       }

@@ -122,6 +122,16 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
     if (key == "per_class") {
       if (!v.is_object()) bad(source, key, "expected an object {class: {parameter: value}}");
       per_class = &v;
+    } else if (key == "tracker") {
+      const auto s = text(v, source, key);
+      if (s == "point")
+        c.tracker = TrackerKind::point;
+      else if (s == "kalman")
+        c.tracker = TrackerKind::kalman;
+      else
+        bad(source, key, "expected \"point\" or \"kalman\"");
+    } else if (key == "kalman") {
+      c.kalman = kalman::apply_kalman_json(std::move(c.kalman), v, source);
     } else if (key == "tracked_classes") {
       c.tracked_classes = class_set(v, source, key);
     } else if (key == "output_classes") {
@@ -278,6 +288,15 @@ nlohmann::json to_json(const TrackerConfig& c) {
   j["deletion_threshold"] = opt(c.deletion_threshold);
   j["detection_threshold"] = opt(c.detection_threshold);
   j["max_boxes_per_sample"] = c.max_boxes_per_sample;
+  // The point tracker's configs print as they always have; the Kalman keys appear when any tracker uses them.
+  const bool kalman = c.tracker == TrackerKind::kalman ||
+                      std::any_of(c.per_class.begin(), c.per_class.end(), [](const ClassTrackerConfig& e) {
+                        return e.config.tracker == TrackerKind::kalman;
+                      });
+  if (kalman) {
+    j["tracker"] = c.tracker == TrackerKind::kalman ? "kalman" : "point";
+    j["kalman"] = kalman::to_json(c.kalman, c.tracked_classes);
+  }
   if (!c.per_class.empty()) {
     nlohmann::json per_class = nlohmann::json::object();
     for (const auto& e : c.per_class) {
@@ -321,6 +340,14 @@ void set_parameter(TrackerConfig& c, std::string_view name, std::string_view val
   nlohmann::json j;
   if (name.starts_with("max_distance.")) {
     j["max_distance"][std::string(name.substr(13))] = v;
+  } else if (name.starts_with("kalman.")) {
+    // kalman.KEY or kalman.KEY.CLASS
+    const std::string_view rest = name.substr(7);
+    const auto dot = rest.find('.');
+    if (dot == std::string_view::npos)
+      j["kalman"][std::string(rest)] = v;
+    else
+      j["kalman"][std::string(rest.substr(0, dot))][std::string(rest.substr(dot + 1))] = v;
   } else if (name == "tracked_classes" || name == "output_classes") {
     auto a = nlohmann::json::array();
     std::string_view rest = value;
@@ -366,6 +393,7 @@ void validate(const TrackerConfig& c) {
   for (const auto* t : {&c.activation_threshold, &c.deletion_threshold, &c.detection_threshold}) {
     if (*t && !std::isfinite(**t)) fail("thresholds must be finite numbers or null");
   }
+  kalman::validate(c.kalman);
 }
 
 }  // namespace scoretrack::tracking

@@ -10,6 +10,7 @@
 
 #include "scoretrack/core/box.hpp"
 #include "scoretrack/tracking/association.hpp"
+#include "scoretrack/tracking/tracker.hpp"
 #include "scoretrack/tracking/tracker_config.hpp"
 
 namespace scoretrack::tracking {
@@ -23,19 +24,17 @@ struct Tracklet {
   int active = 0;  // consecutive frames in which it was matched (or activated while coasting)
 };
 
-using TrackOutput = TrackedBox;
-
-class PointTracker {
+class PointTracker final : public Tracker {
  public:
   explicit PointTracker(TrackerConfig config);
 
   // Start of a scene: all tracklets are forgotten. Ids keep counting so they are unique in a file.
-  void reset() { tracks_.clear(); }
+  void reset() override { tracks_.clear(); }
 
   // Processes one frame (lag in seconds since the previous frame of the scene) and returns the boxes
   // to write, in the reference order: matched, newborn, then activated coasting tracklets. The result
   // is valid until the next call.
-  const std::vector<TrackOutput>& step(std::span<const Box> detections, double lag);
+  const std::vector<TrackOutput>& step(std::span<const Box> detections, double lag) override;
 
   const std::vector<Tracklet>& tracklets() const { return tracks_; }
   const TrackerConfig& config() const { return config_; }

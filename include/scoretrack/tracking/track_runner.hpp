@@ -1,6 +1,7 @@
 #pragma once
 // The frame loop of `scoretrack track`: frames in scene order, detections read per sample from the
-// submission file, one PointTracker, output streamed to a tracking submission.
+// submission file, one tracker (make_tracker) per split_by_class entry, output streamed to a tracking
+// submission.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -10,7 +11,7 @@
 
 #include "scoretrack/io/frames.hpp"
 #include "scoretrack/io/submission_reader.hpp"
-#include "scoretrack/tracking/point_tracker.hpp"
+#include "scoretrack/tracking/tracker.hpp"
 
 namespace scoretrack::tracking {
 
@@ -45,7 +46,7 @@ class FrameLoop {
   const TrackRunStats& stats() const { return stats_; }
 
  private:
-  std::vector<PointTracker> trackers_;
+  std::vector<std::unique_ptr<Tracker>> trackers_;
   std::vector<TrackOutput> merged_;
   FrameSink sink_;
   std::size_t limit_;

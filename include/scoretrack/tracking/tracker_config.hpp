@@ -11,10 +11,13 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "scoretrack/core/classes.hpp"
+#include "scoretrack/tracking/kalman/kalman_config.hpp"
 #include "scoretrack/tracking/score_update.hpp"
 
 namespace scoretrack::tracking {
 
+// Which tracker runs: CenterPoint's point tracker (the presets) or the Kalman tracker (kalman/).
+enum class TrackerKind { point, kalman };
 enum class Lifecycle { count, score };
 enum class AssociationMethod { greedy, hungarian };
 // Floating-point flavour of the velocity back-projection: CenterPoint adds in float64 and rounds once to
@@ -24,6 +27,9 @@ enum class Backprojection { centerpoint, cbmot };
 struct ClassTrackerConfig;
 
 struct TrackerConfig {
+  TrackerKind tracker = TrackerKind::point;
+  kalman::KalmanConfig kalman;  // used by the Kalman tracker only (the "kalman" object)
+
   ClassSet tracked_classes = ClassSet::tracking();
   ClassSet output_classes = ClassSet::tracking();
   std::array<double, kNumDetectionClasses> max_distance{3, 5.5, 4, 13, 1, 3, 4, 1, 1, 1};

@@ -1,0 +1,111 @@
+// BEV IoU and GIoU by exact polygon clipping against a brute-force count on a grid of sample points.
+#include "scoretrack/tracking/kalman/bev_box.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "scoretrack/sim/random.hpp"
+
+namespace scoretrack::tracking::kalman {
+namespace {
+
+bool inside_box(const BevBox& b, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d d = p - b.centre;
+  const double along = d.x() * std::cos(b.yaw) + d.y() * std::sin(b.yaw);
+  const double across = -d.x() * std::sin(b.yaw) + d.y() * std::cos(b.yaw);
+  return std::abs(along) <= b.length / 2 && std::abs(across) <= b.width / 2;
+}
+
+double side(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
+  return (b.x() - a.x()) * (p.y() - a.y()) - (b.y() - a.y()) * (p.x() - a.x());
+}
+
+// A point is in the convex hull of a point set iff it is in a triangle of three of its points.
+bool inside_hull(const std::vector<Eigen::Vector2d>& pts, const Eigen::Vector2d& p) {
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = i + 1; j < pts.size(); ++j)
+      for (std::size_t k = j + 1; k < pts.size(); ++k) {
+        const double s1 = side(pts[i], pts[j], p), s2 = side(pts[j], pts[k], p), s3 = side(pts[k], pts[i], p);
+        if ((s1 >= 0 && s2 >= 0 && s3 >= 0) || (s1 <= 0 && s2 <= 0 && s3 <= 0)) return true;
+      }
+  return false;
+}
+
+struct Sampled {
+  double intersection = 0, union_area = 0, hull = 0, cell_area = 0;
+};
+
+Sampled sample(const BevBox& a, const BevBox& b, int n) {
+  std::vector<Eigen::Vector2d> pts;
+  for (const auto& c : corners(a)) pts.push_back(c);
+  for (const auto& c : corners(b)) pts.push_back(c);
+  Eigen::Vector2d lo = pts[0], hi = pts[0];
+  for (const auto& p : pts) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Eigen::Vector2d step = (hi - lo) / n;
+  Sampled s;
+  s.cell_area = step.x() * step.y();
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector2d p = lo + Eigen::Vector2d((i + 0.5) * step.x(), (j + 0.5) * step.y());
+      const bool in_a = inside_box(a, p), in_b = inside_box(b, p);
+      if (in_a && in_b) s.intersection += s.cell_area;
+      if (in_a || in_b) s.union_area += s.cell_area;
+      if (in_a || in_b || inside_hull(pts, p)) s.hull += s.cell_area;
+    }
+  return s;
+}
+
+TEST(BevBox, IouAndGiouMatchBruteForceOnRandomBoxes) {
+  sim::Rng rng(11);
+  for (int trial = 0; trial < 40; ++trial) {
+    const BevBox a{{rng.uniform(-1, 1), rng.uniform(-1, 1)},
+                   rng.uniform(0.5, 5),
+                   rng.uniform(0.4, 2.5),
+                   rng.uniform(-std::numbers::pi, std::numbers::pi)};
+    const BevBox b{{rng.uniform(-3, 3), rng.uniform(-3, 3)},
+                   rng.uniform(0.5, 5),
+                   rng.uniform(0.4, 2.5),
+                   trial % 8 == 0 ? a.yaw : rng.uniform(-std::numbers::pi, std::numbers::pi)};
+    const Overlap exact = overlap(a, b);
+    const Sampled s = sample(a, b, 160);
+    const double tol = 80 * s.cell_area;  // a few dozen boundary cells
+    EXPECT_NEAR(exact.intersection, s.intersection, tol) << trial;
+    EXPECT_NEAR(exact.union_area, s.union_area, tol) << trial;
+    EXPECT_NEAR(exact.hull, s.hull, tol) << trial;
+    EXPECT_NEAR(exact.iou(), s.intersection / s.union_area, 0.02) << trial;
+    EXPECT_NEAR(exact.giou(), s.intersection / s.union_area - (s.hull - s.union_area) / s.hull, 0.02)
+        << trial;
+  }
+}
+
+TEST(BevBox, HandComputedCases) {
+  const BevBox unit{{0, 0}, 2, 2, 0};
+  EXPECT_NEAR(overlap(unit, unit).iou(), 1.0, 1e-12);
+  EXPECT_NEAR(overlap(unit, unit).giou(), 1.0, 1e-12);
+  // Shifted by 1 m: intersection 2, union 6, hull 6.
+  const Overlap half = overlap(unit, {{1, 0}, 2, 2, 0});
+  EXPECT_NEAR(half.iou(), 1.0 / 3, 1e-12);
+  EXPECT_NEAR(half.giou(), 1.0 / 3, 1e-12);
+  // Apart by a 2 m gap: IoU 0, hull 2 x 6 = 12, union 8: GIoU = -4/12.
+  const Overlap apart = overlap(unit, {{4, 0}, 2, 2, 0});
+  EXPECT_NEAR(apart.iou(), 0.0, 1e-12);
+  EXPECT_NEAR(apart.giou(), -1.0 / 3, 1e-12);
+  // Rotated by 45 degrees about the same centre: the intersection is a regular octagon.
+  const Overlap rotated = overlap(unit, {{0, 0}, 2, 2, std::numbers::pi / 4});
+  const double octagon = 8 * (std::sqrt(2.0) - 1);
+  EXPECT_NEAR(rotated.intersection, octagon, 1e-12);
+  // Heading by a flipped quaternion is the same box.
+  Box box;
+  box.size = {2, 4, 1.5};
+  box.rotation = quat_of_yaw(0.7);
+  EXPECT_NEAR(bev_of(box).yaw, 0.7, 1e-12);
+  EXPECT_DOUBLE_EQ(bev_of(box).length, 4);
+}
+
+}  // namespace
+}  // namespace scoretrack::tracking::kalman
