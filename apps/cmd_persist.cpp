@@ -46,7 +46,7 @@ std::vector<double> parse_bins(const std::string& text) {
 
 void run_persist(const PersistOptions& o) {
   persist::OisConfig config;
-  if (!o.config.empty()) config = persist::load_ois_config(o.config);
+  if (!o.config.empty()) config = persist::load_ois_config_or_preset(o.config);
   if (o.dump_config) {
     std::printf("%s\n", persist::ois_config_json(config).c_str());
     return;
@@ -101,8 +101,8 @@ void add_persist_command(CLI::App& app) {
       "persist", "Persistent object labels with the Object Integrity Score (Choi et al. 2019)");
   cmd->add_option("--input", options->input, "Frames JSON (docs/persist.md)")->check(CLI::ExistingFile);
   cmd->add_option("--output", options->output, "Object map JSON to write");
-  cmd->add_option("--config", options->config, "OIS config JSON (configs/ois.json)")
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--config", options->config,
+                  "OIS config JSON (configs/ois.json) or a preset name: ois (the paper's rule), ois-clean");
   cmd->add_option("--log", options->log, "Per-frame association log JSON to write (with --output)");
   cmd->add_option("--eval", options->eval, "Ground truth JSON: print the label-consistency report")
       ->check(CLI::ExistingFile);

@@ -17,6 +17,7 @@ void add_simulate_command(CLI::App& app) {
   auto options = std::make_shared<sim::SimulateOptions>();
   auto difficulty = std::make_shared<std::string>("nuscenes");
   auto ois = std::make_shared<bool>(false);
+  auto ois_options = std::make_shared<persist::OisSimulationOptions>();
   auto* cmd =
       app.add_subcommand("simulate", "Write a synthetic nuScenes database, detections and frames_meta.json");
   cmd->add_option("--out", options->out_dir,
@@ -44,11 +45,20 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--ois", *ois,
                 "Instead: write the Object Integrity Score experiment (OUT/ois_frames.json, "
                 "OUT/ois_ground_truth.json) for `persist`");
-  cmd->callback([options, difficulty, ois] {
+  auto* noise = cmd->add_option("--centroid-noise-scale", ois_options->centroid_noise_scale,
+                                "With --ois: multiplies the centroid noise (sigma 0.01 + 0.0015 z^2 m)")
+                    ->capture_default_str();
+  auto* drift = cmd->add_option("--odometry-drift", ois_options->odometry_drift,
+                                "With --ois: sigma (m) per frame of the odometry's random-walk drift")
+                    ->capture_default_str();
+  cmd->callback([options, difficulty, ois, ois_options, noise, drift] {
+    if (!*ois && (noise->count() || drift->count()))
+      throw ConfigError("simulate: --centroid-noise-scale and --odometry-drift need --ois");
     io::check_output_directory(options->out_dir, "--out");
     if (*ois) {
+      persist::validate(*ois_options);
       std::filesystem::create_directories(options->out_dir);
-      persist::simulate_ois(options->out_dir, options->seed);
+      persist::simulate_ois(options->out_dir, options->seed, *ois_options);
       spdlog::info("simulate --ois: wrote {}", options->out_dir.string());
       return;
     }

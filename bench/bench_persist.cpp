@@ -1,8 +1,12 @@
 // One frame of 50 detections associated against a map of N stored objects (target: <= 1 ms at N = 1000),
-// with the hash-grid neighbour search and with a linear scan as the baseline, in the same run.
+// with the hash-grid neighbour search and with a linear scan as the baseline, in the same run; and with every
+// association option on (configs/ois-clean.json), where every second detection's 2-D box is shifted so that
+// its IoU fails and the 3-D second-chance gate decides, every association refines a stored box and is
+// followed by a merge search.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <vector>
 
 #include "scoretrack/persist/camera.hpp"
@@ -29,7 +33,8 @@ struct Scenario {
   OisFrame frame;
 };
 
-Scenario make_scenario(std::size_t n, NeighbourSearch search) {
+Scenario make_scenario(std::size_t n, NeighbourSearch search, const OisConfig& config = OisConfig{},
+                       bool shift_boxes = false) {
   scoretrack::sim::Rng rng(2019);
   const double side = std::sqrt(static_cast<double>(n) / 0.6);
   const CameraModel cam = camera();
@@ -50,7 +55,7 @@ Scenario make_scenario(std::size_t n, NeighbourSearch search) {
     const Eigen::Vector3d extent(rng.uniform(0.2, 0.5), rng.uniform(0.2, 0.5), rng.uniform(0.3, 1.0));
     boxes.push_back({{x, y, extent.z() / 2}, extent});
   }
-  ObjectMap map(OisConfig{}, search);
+  ObjectMap map(config, search);
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     // A synthetic top-down camera 3 m above each object makes the first observation (S_obj high).
     Eigen::Isometry3d above = Eigen::Isometry3d::Identity();
@@ -85,6 +90,11 @@ Scenario make_scenario(std::size_t n, NeighbourSearch search) {
     d.centroid =
         camera_from_world * boxes[i].center + Eigen::Vector3d(rng.normal(0, 0.01), rng.normal(0, 0.01), 0);
     d.extent = boxes[i].extent;
+    if (shift_boxes && frame.detections.size() % 2 == 1) {
+      const double dx = 0.4 * d.box.width();  // 2-D IoU about 0.43
+      d.box.x1 = std::max(0.0, d.box.x1 - dx);
+      d.box.x2 -= dx;
+    }
     d.label = "other";
     d.s_poc = 0.5;
     d.mean_depth = d.centroid.z();
@@ -93,19 +103,25 @@ Scenario make_scenario(std::size_t n, NeighbourSearch search) {
   return {std::move(map), std::move(frame)};
 }
 
-void run(benchmark::State& state, NeighbourSearch search) {
-  Scenario s = make_scenario(static_cast<std::size_t>(state.range(0)), search);
-  std::size_t matched = 0;
+void run(benchmark::State& state, NeighbourSearch search, const OisConfig& config = OisConfig{},
+         bool shift_boxes = false) {
+  Scenario s = make_scenario(static_cast<std::size_t>(state.range(0)), search, config, shift_boxes);
+  std::size_t matched = 0, second_chances = 0;
   std::size_t frame_index = 1u << 30;
   for (auto _ : state) {
     const FrameAssociations log = s.map.integrate(s.frame, frame_index++);
     matched = 0;
-    for (const auto& a : log.associations) matched += a.action != AssociationAction::created;
+    second_chances = 0;
+    for (const auto& a : log.associations) {
+      matched += a.action != AssociationAction::created;
+      second_chances += a.gate_3d;
+    }
     benchmark::DoNotOptimize(matched);
   }
+  state.counters["gate_3d"] = static_cast<double>(second_chances);
   state.counters["detections"] = static_cast<double>(s.frame.detections.size());
   state.counters["matched"] = static_cast<double>(matched);
-  state.counters["objects"] = static_cast<double>(s.map.objects().size());
+  state.counters["objects"] = static_cast<double>(s.map.live_ids().size());
 }
 
 void BM_PersistFrame_HashGrid(benchmark::State& state) {
@@ -114,10 +130,14 @@ void BM_PersistFrame_HashGrid(benchmark::State& state) {
 void BM_PersistFrame_LinearScan(benchmark::State& state) {
   run(state, NeighbourSearch::linear_scan);
 }
+void BM_PersistFrame_EveryOption(benchmark::State& state) {
+  run(state, NeighbourSearch::hash_grid, *ois_preset("ois-clean"), true);
+}
 
 // The linear-scan map is built by linear scans too (quadratic), hence no 100k case for it.
 BENCHMARK(BM_PersistFrame_HashGrid)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PersistFrame_LinearScan)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PersistFrame_EveryOption)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -84,6 +84,22 @@ void counts_json(io::JsonWriter& w, const ConsistencyCounts& c) {
   w.raw('}');
 }
 
+void purity_json(io::JsonWriter& w, const PurityCounts& c) {
+  const auto n = [](std::size_t v) { return static_cast<std::int64_t>(v); };
+  w.raw("{\"true_objects\": ").integer(n(c.true_objects));
+  w.raw(", \"map_objects\": ").integer(n(c.map_objects));
+  w.raw(", \"attributed\": ").integer(n(c.attributed));
+  w.raw(", \"exactly_one\": ").integer(n(c.exactly_one));
+  w.raw(", \"duplicates\": ").integer(n(c.duplicates));
+  w.raw(", \"false_positives\": ").integer(n(c.false_positives));
+  w.raw(", \"missing\": ").integer(n(c.missing));
+  w.raw(", \"purity\": ");
+  c.true_objects ? w.number(c.purity()) : w.raw("null");
+  w.raw(", \"map_objects_per_true_object\": ");
+  c.true_objects ? w.number(c.objects_per_true_object()) : w.raw("null");
+  w.raw('}');
+}
+
 void bins_json(io::JsonWriter& w, const std::vector<double>& edges,
                const std::vector<ConsistencyCounts>& bins) {
   w.raw('[');
@@ -154,8 +170,9 @@ ConsistencyReport evaluate_label_consistency(const std::vector<OisSequence>& inp
       throw InputError(
           truth_file, "sequence '" + seq.name + "'",
           std::to_string(gt->frames.size()) + " frames, the input has " + std::to_string(seq.frames.size()));
-    ConsistencyReport::PerSequence per{seq.name, std::vector<ConsistencyCounts>(edges.size() - 1), {}};
+    ConsistencyReport::PerSequence per{seq.name, std::vector<ConsistencyCounts>(edges.size() - 1), {}, {}};
     ObjectMap map(config);
+    PurityCounter purity;
     struct Latest {
       bool seen = false;
       std::uint32_t record = 0;
@@ -169,6 +186,7 @@ ConsistencyReport evaluate_label_consistency(const std::vector<OisSequence>& inp
                          std::to_string(gf.detection_of.size()) + " detection links, the input frame has " +
                              std::to_string(seq.frames[f].detections.size()) + " detections");
       const FrameAssociations log = map.integrate(seq.frames[f], f);
+      purity.add_frame(log, gf.detection_of);
       for (const Association& a : log.associations) {
         const std::ptrdiff_t o = gf.detection_of[a.detection];
         if (o < 0) continue;
@@ -177,7 +195,8 @@ ConsistencyReport evaluate_label_consistency(const std::vector<OisSequence>& inp
       for (const VisibleObject& v : gf.visible) {
         const std::string& truth_label = gt->objects[v.object].label;
         const Latest& l = latest[v.object];
-        const bool ois = l.seen && map.objects()[l.record].label == truth_label;
+        // The record may have been merged into another since: the map entry is where it lives now.
+        const bool ois = l.seen && map.objects()[map.resolve(l.record)].label == truth_label;
         const bool baseline = l.seen && l.label == truth_label;
         add(report.all, l.seen, ois, baseline);
         add(per.all, l.seen, ois, baseline);
@@ -189,6 +208,8 @@ ConsistencyReport evaluate_label_consistency(const std::vector<OisSequence>& inp
         }
       }
     }
+    per.purity = purity.finish(map.live_ids());
+    report.purity += per.purity;
     report.sequences.push_back(std::move(per));
   }
   return report;
@@ -245,6 +266,26 @@ std::string format_consistency_table(const ConsistencyReport& report) {
       out += '\n';
     }
   }
+  // Map purity: how many map objects each true object became.
+  out +=
+      "\nmap purity (final maps; a map object belongs to the true object most of its detections are of):\n";
+  std::snprintf(line, sizeof line, "%-20s %6s %6s %9s %8s %6s %6s %6s %8s\n", "sequence", "true", "map",
+                "per true", "exactly1", "dup", "fp", "miss", "purity");
+  out += line;
+  const auto purity_row = [&](const std::string& name, const PurityCounts& c) {
+    if (c.true_objects == 0) {
+      std::snprintf(line, sizeof line, "%-20.20s %6zu %6zu %9s %8zu %6zu %6zu %6zu %8s\n", name.c_str(),
+                    c.true_objects, c.map_objects, "-", c.exactly_one, c.duplicates, c.false_positives,
+                    c.missing, "-");
+    } else {
+      std::snprintf(line, sizeof line, "%-20.20s %6zu %6zu %9.2f %8zu %6zu %6zu %6zu %7.1f%%\n", name.c_str(),
+                    c.true_objects, c.map_objects, c.objects_per_true_object(), c.exactly_one, c.duplicates,
+                    c.false_positives, c.missing, 100.0 * c.purity());
+    }
+    out += line;
+  };
+  for (const auto& seq : report.sequences) purity_row(seq.name, seq.purity);
+  purity_row("all", report.purity);
   return out;
 }
 
@@ -253,6 +294,8 @@ std::string consistency_report_json(const ConsistencyReport& report) {
   io::JsonWriter w([&](std::string_view s) { out.append(s); });
   w.raw("{\n  \"all\": ");
   counts_json(w, report.all);
+  w.raw(",\n  \"purity\": ");
+  purity_json(w, report.purity);
   w.raw(",\n  \"bins\": ");
   bins_json(w, report.bin_edges, report.bins);
   w.raw(",\n  \"sequences\": [");
@@ -260,6 +303,8 @@ std::string consistency_report_json(const ConsistencyReport& report) {
     const auto& seq = report.sequences[s];
     w.raw(s ? ",\n   {" : "\n   {").raw("\"name\": ").string(seq.name).raw(", \"all\": ");
     counts_json(w, seq.all);
+    w.raw(", \"purity\": ");
+    purity_json(w, seq.purity);
     w.raw(", \"bins\": ");
     bins_json(w, report.bin_edges, seq.bins);
     w.raw('}');

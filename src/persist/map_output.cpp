@@ -30,7 +30,7 @@ std::vector<SequenceResult> build_object_maps(const std::vector<OisSequence>& se
     r.name = seq.name;
     r.log.reserve(seq.frames.size());
     for (std::size_t f = 0; f < seq.frames.size(); ++f) r.log.push_back(map.integrate(seq.frames[f], f));
-    r.objects = map.objects();
+    r.objects = map.live_objects();
     out.push_back(std::move(r));
   }
   return out;
@@ -86,9 +86,23 @@ std::string association_log_json(const std::vector<SequenceResult>& results) {
         w.raw(", \"object\": ").integer(a.object).raw(", \"action\": ").string(to_string(a.action));
         w.raw(", \"iou\": ").number(a.iou).raw(", \"s_obj\": ").number(a.s_obj);
         w.raw(", \"candidates\": ").integer(as_int(a.candidates));
-        w.raw(", \"projected\": ").integer(as_int(a.projected)).raw('}');
+        w.raw(", \"projected\": ").integer(as_int(a.projected));
+        if (a.gate_3d) w.raw(", \"gate_3d\": true");
+        w.raw('}');
       }
-      w.raw("]}");
+      w.raw(']');
+      // Only with merge_overlapping: the merges made in this frame.
+      if (!log[f].merges.empty()) {
+        w.raw(", \"merges\": [");
+        for (std::size_t i = 0; i < log[f].merges.size(); ++i) {
+          const Merge& m = log[f].merges[i];
+          w.raw(i ? ", {" : "{").raw("\"detection\": ").integer(as_int(m.detection));
+          w.raw(", \"absorbed\": ").integer(m.absorbed).raw(", \"into\": ").integer(m.into);
+          w.raw(", \"iou_3d\": ").number(m.iou_3d).raw('}');
+        }
+        w.raw(']');
+      }
+      w.raw('}');
     }
     w.raw(log.empty() ? "]}" : "\n ]}");
   }

@@ -22,7 +22,52 @@ double read_number(const nlohmann::json& value, const std::string& where, const 
   return v;
 }
 
+std::string read_string(const nlohmann::json& value, const std::string& where, const std::string& key) {
+  require(value.is_string(), where, key, "must be a string");
+  return value.get<std::string>();
+}
+
+constexpr const char* kKnownKeys =
+    "d_min, d_max, poc_weight, k_nearest, iou_threshold, near_plane, grid_cell_size, gate_3d, "
+    "gate_3d_min_iou, gate_3d_max_distance, position_update, merge_overlapping, merge_min_iou, "
+    "overlap_min_extent, preset, "
+    "description";
+
 }  // namespace
+
+const char* to_string(Gate3d gate) {
+  switch (gate) {
+    case Gate3d::off:
+      return "off";
+    case Gate3d::iou:
+      return "iou";
+    case Gate3d::centre_distance:
+      return "centre_distance";
+  }
+  return "?";
+}
+
+const char* to_string(PositionUpdate update) {
+  switch (update) {
+    case PositionUpdate::best_observation:
+      return "best_observation";
+    case PositionUpdate::weighted_mean:
+      return "weighted_mean";
+  }
+  return "?";
+}
+
+std::optional<Gate3d> parse_gate_3d(std::string_view name) {
+  for (const Gate3d g : {Gate3d::off, Gate3d::iou, Gate3d::centre_distance})
+    if (name == to_string(g)) return g;
+  return std::nullopt;
+}
+
+std::optional<PositionUpdate> parse_position_update(std::string_view name) {
+  for (const PositionUpdate p : {PositionUpdate::best_observation, PositionUpdate::weighted_mean})
+    if (name == to_string(p)) return p;
+  return std::nullopt;
+}
 
 void validate(const OisConfig& c) {
   const std::string where = "ois config: ";
@@ -35,6 +80,28 @@ void validate(const OisConfig& c) {
           "must be in (0, 10] m");
   require(std::isfinite(c.grid_cell_size) && c.grid_cell_size >= 0.01 && c.grid_cell_size <= 1000.0, where,
           "grid_cell_size", "must be in [0.01, 1000] m");
+  require(c.gate_3d_min_iou >= 0.0 && c.gate_3d_min_iou < 1.0, where, "gate_3d_min_iou", "must be in [0, 1)");
+  require(
+      std::isfinite(c.gate_3d_max_distance) && c.gate_3d_max_distance > 0.0 && c.gate_3d_max_distance <= 10.0,
+      where, "gate_3d_max_distance", "must be in (0, 10]");
+  require(c.merge_min_iou >= 0.0 && c.merge_min_iou < 1.0, where, "merge_min_iou", "must be in [0, 1)");
+  require(std::isfinite(c.overlap_min_extent) && c.overlap_min_extent >= 0.0 && c.overlap_min_extent <= 10.0,
+          where, "overlap_min_extent", "must be in [0, 10] m");
+}
+
+std::optional<OisConfig> ois_preset(std::string_view name) {
+  OisConfig c;  // the paper's rule
+  if (name == "ois") return c;
+  if (name == "ois-clean") {
+    c.gate_3d = Gate3d::iou;
+    c.gate_3d_min_iou = 0.2;
+    c.position_update = PositionUpdate::weighted_mean;
+    c.merge_overlapping = true;
+    c.merge_min_iou = 0.1;
+    c.overlap_min_extent = 0.3;
+    return c;
+  }
+  return std::nullopt;
 }
 
 OisConfig load_ois_config(const std::filesystem::path& path) {
@@ -53,8 +120,18 @@ OisConfig load_ois_config(const std::filesystem::path& path) {
   if (!doc.is_object()) throw ConfigError(path.string() + ": the config must be a JSON object");
   const std::string where = path.string() + ": ";
   OisConfig c;
+  if (const auto p = doc.find("preset"); p != doc.end()) {
+    const std::string name = read_string(*p, where, "preset");
+    const auto base = ois_preset(name);
+    require(base.has_value(), where, "preset", "unknown preset '" + name + "' (known: ois, ois-clean)");
+    c = *base;
+  }
   for (const auto& [key, value] : doc.items()) {
-    if (key == "d_min") {
+    if (key == "preset") {
+      continue;
+    } else if (key == "description") {
+      read_string(value, where, key);
+    } else if (key == "d_min") {
       c.d_min = read_number(value, where, key);
     } else if (key == "d_max") {
       c.d_max = read_number(value, where, key);
@@ -71,10 +148,27 @@ OisConfig load_ois_config(const std::filesystem::path& path) {
       const auto k = value.get<std::int64_t>();
       require(k >= 1 && k <= 1000, where, key, "must be in [1, 1000]");
       c.k_nearest = static_cast<std::size_t>(k);
+    } else if (key == "gate_3d") {
+      const auto g = parse_gate_3d(read_string(value, where, key));
+      require(g.has_value(), where, key, "must be \"off\", \"iou\" or \"centre_distance\"");
+      c.gate_3d = *g;
+    } else if (key == "gate_3d_min_iou") {
+      c.gate_3d_min_iou = read_number(value, where, key);
+    } else if (key == "gate_3d_max_distance") {
+      c.gate_3d_max_distance = read_number(value, where, key);
+    } else if (key == "position_update") {
+      const auto p = parse_position_update(read_string(value, where, key));
+      require(p.has_value(), where, key, "must be \"best_observation\" or \"weighted_mean\"");
+      c.position_update = *p;
+    } else if (key == "merge_overlapping") {
+      require(value.is_boolean(), where, key, "must be true or false");
+      c.merge_overlapping = value.get<bool>();
+    } else if (key == "merge_min_iou") {
+      c.merge_min_iou = read_number(value, where, key);
+    } else if (key == "overlap_min_extent") {
+      c.overlap_min_extent = read_number(value, where, key);
     } else {
-      throw ConfigError(
-          where + "unknown key '" + key +
-          "' (known: d_min, d_max, poc_weight, k_nearest, iou_threshold, near_plane, grid_cell_size)");
+      throw ConfigError(where + "unknown key '" + key + "' (known: " + kKnownKeys + ")");
     }
   }
   try {
@@ -83,6 +177,11 @@ OisConfig load_ois_config(const std::filesystem::path& path) {
     throw ConfigError(where + e.what());
   }
   return c;
+}
+
+OisConfig load_ois_config_or_preset(const std::string& name_or_path) {
+  if (const auto p = ois_preset(name_or_path); p && !std::filesystem::exists(name_or_path)) return *p;
+  return load_ois_config(name_or_path);
 }
 
 std::string ois_config_json(const OisConfig& c) {
@@ -95,6 +194,13 @@ std::string ois_config_json(const OisConfig& c) {
   w.raw(", \"iou_threshold\": ").number(c.iou_threshold);
   w.raw(", \"near_plane\": ").number(c.near_plane);
   w.raw(", \"grid_cell_size\": ").number(c.grid_cell_size);
+  w.raw(", \"gate_3d\": ").string(to_string(c.gate_3d));
+  w.raw(", \"gate_3d_min_iou\": ").number(c.gate_3d_min_iou);
+  w.raw(", \"gate_3d_max_distance\": ").number(c.gate_3d_max_distance);
+  w.raw(", \"position_update\": ").string(to_string(c.position_update));
+  w.raw(", \"merge_overlapping\": ").raw(c.merge_overlapping ? "true" : "false");
+  w.raw(", \"merge_min_iou\": ").number(c.merge_min_iou);
+  w.raw(", \"overlap_min_extent\": ").number(c.overlap_min_extent);
   w.raw('}');
   w.flush();
   return out;

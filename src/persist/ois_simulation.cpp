@@ -13,6 +13,7 @@
 //              front of the object);   extent: the true extent x (1 + N(0, 0.05)) per axis
 //   false positives: with p = 0.05 per frame, a random box with a random label, S_poc U(0.3, 0.7)
 // Odometry: the reported camera position drifts by a random walk of N(0, 2 mm) per frame in x and y.
+// OisSimulationOptions scale the centroid noise and set the drift for a noisier variant.
 // Only sqrt-based geometry (no trigonometry), so the output is the same on every platform.
 #include "scoretrack/persist/ois_simulation.hpp"
 
@@ -188,7 +189,8 @@ ImageBox noisy_box(const ImageBox& b, const CameraModel& cam, sim::Rng& rng) {
 }
 
 std::vector<SimDetection> detect(const Scene& scene, const std::vector<InView>& in_view,
-                                 const Eigen::Isometry3d& true_pose, const CameraModel& cam, sim::Rng& rng) {
+                                 const Eigen::Isometry3d& true_pose, const CameraModel& cam,
+                                 const OisSimulationOptions& options, sim::Rng& rng) {
   static const std::array<const char*, 6> kFalseLabels{"chair", "person", "cup", "book", "bottle", "couch"};
   const Eigen::Isometry3d camera_from_world = true_pose.inverse();
   std::vector<SimDetection> out;
@@ -208,7 +210,7 @@ std::vector<SimDetection> detect(const Scene& scene, const std::vector<InView>& 
                                         .cwiseAbs()
                                         .sum();  // support of the box along the ray
     Eigen::Vector3d c_cam = centre;
-    const double sigma = 0.01 + 0.0015 * centre.z() * centre.z();
+    const double sigma = (0.01 + 0.0015 * centre.z() * centre.z()) * options.centroid_noise_scale;
     c_cam += Eigen::Vector3d(rng.normal(0, sigma), rng.normal(0, sigma), rng.normal(0, sigma));
     c_cam.z() = std::max(c_cam.z(), 0.05);
     d.centroid = c_cam;
@@ -238,8 +240,8 @@ void write_vec(io::JsonWriter& w, const Eigen::Vector3d& v) {
   w.raw('[').number(v.x()).raw(", ").number(v.y()).raw(", ").number(v.z()).raw(']');
 }
 
-void write_scene(const Scene& scene, const CameraModel& cam, sim::Rng rng, io::JsonWriter& frames_out,
-                 io::JsonWriter& truth_out) {
+void write_scene(const Scene& scene, const CameraModel& cam, const OisSimulationOptions& options,
+                 sim::Rng rng, io::JsonWriter& frames_out, io::JsonWriter& truth_out) {
   frames_out.raw("{\"name\": ").string(scene.name).raw(", \"frames\": [");
   truth_out.raw("{\"name\": ").string(scene.name).raw(", \"objects\": [");
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -255,11 +257,12 @@ void write_scene(const Scene& scene, const CameraModel& cam, sim::Rng rng, io::J
   Eigen::Vector2d drift = Eigen::Vector2d::Zero();
   for (std::size_t f = 0; f < scene.path.size(); ++f) {
     const Eigen::Isometry3d true_pose = world_from_camera(scene.path[f].eye, scene.path[f].heading);
-    if (f > 0) drift += Eigen::Vector2d(rng.normal(0, 0.002), rng.normal(0, 0.002));
+    if (f > 0)
+      drift += Eigen::Vector2d(rng.normal(0, options.odometry_drift), rng.normal(0, options.odometry_drift));
     Eigen::Isometry3d reported = true_pose;
     reported.translation().head<2>() += drift;
     const auto in_view = objects_in_view(scene, true_pose, cam);
-    const auto dets = detect(scene, in_view, true_pose, cam, rng);
+    const auto dets = detect(scene, in_view, true_pose, cam, options, rng);
 
     frames_out.raw(f ? ",\n  {" : "\n  {")
         .raw("\"timestamp\": ")
@@ -304,7 +307,16 @@ void write_scene(const Scene& scene, const CameraModel& cam, sim::Rng rng, io::J
 
 }  // namespace
 
-void simulate_ois(const std::filesystem::path& out_dir, std::uint64_t seed) {
+void validate(const OisSimulationOptions& o) {
+  if (!(o.centroid_noise_scale >= 0.0 && o.centroid_noise_scale <= 100.0))
+    throw ConfigError("simulate --ois: --centroid-noise-scale must be in [0, 100]");
+  if (!(o.odometry_drift >= 0.0 && o.odometry_drift <= 1.0))
+    throw ConfigError("simulate --ois: --odometry-drift must be in [0, 1] m per frame");
+}
+
+void simulate_ois(const std::filesystem::path& out_dir, std::uint64_t seed,
+                  const OisSimulationOptions& options) {
+  validate(options);
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw Error(out_dir.string() + ": cannot create directory: " + ec.message());
@@ -324,7 +336,7 @@ void simulate_ois(const std::filesystem::path& out_dir, std::uint64_t seed) {
   for (std::size_t s = 0; s < scenes.size(); ++s) {
     fw.raw(s ? ",\n" : "");
     tw.raw(s ? ",\n" : "");
-    write_scene(scenes[s], cam, root.fork(s + 1), fw, tw);
+    write_scene(scenes[s], cam, options, root.fork(s + 1), fw, tw);
   }
   fw.raw("\n]}\n");
   tw.raw("\n]}\n");

@@ -87,6 +87,43 @@ void SpatialHashGrid::update(std::uint32_t id, const Eigen::Vector3d& position) 
   cells_[cell_of(position)].push_back({id, position});
 }
 
+void SpatialHashGrid::erase(std::uint32_t id) {
+  const auto it = positions_.find(id);
+  if (it == positions_.end()) throw std::invalid_argument("grid id not present");
+  remove_from_cell(id, cell_of(it->second));
+  positions_.erase(it);
+}
+
+std::vector<std::uint32_t> SpatialHashGrid::within(const Eigen::Vector3d& query, double radius) const {
+  std::vector<Candidate> found;
+  const double r2 = radius * radius;
+  const auto visit = [&](const std::vector<Entry>& entries) {
+    for (const auto& e : entries) {
+      const double d2 = (e.position - query).squaredNorm();
+      if (d2 <= r2) found.emplace_back(d2, e.id);
+    }
+  };
+  // The cells the ball touches (with a margin for rounding); when they outnumber the occupied cells, the
+  // occupied cells are scanned instead.
+  const double reach = radius * (1.0 + 1e-9) + 1e-9;
+  const CellKey lo = cell_of(query - Eigen::Vector3d::Constant(reach));
+  const CellKey hi = cell_of(query + Eigen::Vector3d::Constant(reach));
+  const double span = static_cast<double>(hi.x - lo.x + 1) * static_cast<double>(hi.y - lo.y + 1) *
+                      static_cast<double>(hi.z - lo.z + 1);
+  if (span > static_cast<double>(cells_.size())) {
+    for (const auto& [key, entries] : cells_) visit(entries);
+  } else {
+    for (std::int64_t x = lo.x; x <= hi.x; ++x)
+      for (std::int64_t y = lo.y; y <= hi.y; ++y)
+        for (std::int64_t z = lo.z; z <= hi.z; ++z)
+          if (const auto it = cells_.find({x, y, z}); it != cells_.end()) visit(it->second);
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::uint32_t> ids(found.size());
+  for (std::size_t i = 0; i < found.size(); ++i) ids[i] = found[i].second;
+  return ids;
+}
+
 std::vector<std::uint32_t> SpatialHashGrid::k_nearest(const Eigen::Vector3d& query, std::size_t k) const {
   if (k == 0 || positions_.empty()) return {};
   BestK best(std::min(k, positions_.size()));
@@ -143,6 +180,18 @@ std::vector<std::uint32_t> brute_force_k_nearest(
   std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n), all.end());
   std::vector<std::uint32_t> ids(n);
   for (std::size_t i = 0; i < n; ++i) ids[i] = all[i].second;
+  return ids;
+}
+
+std::vector<std::uint32_t> brute_force_within(
+    const std::vector<std::pair<std::uint32_t, Eigen::Vector3d>>& points, const Eigen::Vector3d& query,
+    double radius) {
+  std::vector<Candidate> found;
+  for (const auto& [id, p] : points)
+    if ((p - query).squaredNorm() <= radius * radius) found.emplace_back((p - query).squaredNorm(), id);
+  std::sort(found.begin(), found.end());
+  std::vector<std::uint32_t> ids(found.size());
+  for (std::size_t i = 0; i < found.size(); ++i) ids[i] = found[i].second;
   return ids;
 }
 

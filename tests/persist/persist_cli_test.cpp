@@ -82,6 +82,38 @@ TEST_F(PersistCli, SimulatedScenesProduceAMapALogAndAReport) {
   EXPECT_NE(table.find("0.30-0.60"), std::string::npos) << table;
 }
 
+TEST_F(PersistCli, EvalReportsMapPurityAndAPresetIsTakenByName) {
+  ASSERT_EQ(run("persist --input " + p("ois_frames.json") + " --eval " + p("ois_ground_truth.json") +
+                    " --config ois-clean --eval-json " + p("eval.json") + " --output " + p("map.json") +
+                    " --log " + p("log.json"),
+                dir_),
+            0)
+      << slurp(dir_ / "stderr.txt");
+  const auto eval = nlohmann::json::parse(slurp(dir_ / "eval.json"));
+  ASSERT_TRUE(eval["purity"].is_object());
+  EXPECT_EQ(eval["purity"]["true_objects"], 8);  // 3 chairs and the room's 5 objects
+  std::size_t map_objects = 0;
+  for (const auto& s : eval["sequences"]) map_objects += s["purity"]["map_objects"].get<std::size_t>();
+  EXPECT_EQ(eval["purity"]["map_objects"].get<std::size_t>(), map_objects);
+  const auto map = nlohmann::json::parse(slurp(dir_ / "map.json"));
+  EXPECT_EQ(map["config"]["gate_3d"], "iou");
+  std::size_t in_map = 0;
+  for (const auto& s : map["sequences"]) in_map += s["objects"].size();
+  EXPECT_EQ(in_map, map_objects);  // merged records are not written
+  EXPECT_NE(slurp(dir_ / "stdout.txt").find("map purity"), std::string::npos);
+}
+
+TEST_F(PersistCli, SimulateNoiseKnobsNeedOisAndARange) {
+  EXPECT_EQ(run("simulate --out " + p("x") + " --centroid-noise-scale 2", dir_), 2);
+  EXPECT_EQ(run("simulate --ois --out " + p("x") + " --odometry-drift -1", dir_), 2);
+  EXPECT_FALSE(fs::exists(dir_ / "x" / "ois_frames.json"));
+  ASSERT_EQ(
+      run("simulate --ois --out " + p("y") + " --seed 42 --centroid-noise-scale 1 --odometry-drift 0.002",
+          dir_),
+      0);
+  EXPECT_EQ(slurp(dir_ / "y" / "ois_frames.json"), slurp(dir_ / "ois_frames.json"));
+}
+
 TEST_F(PersistCli, SimulationIsDeterministicForASeed) {
   const std::string first = slurp(dir_ / "ois_frames.json");
   simulate_ois(dir_ / "again", 42);

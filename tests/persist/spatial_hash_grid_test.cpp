@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "scoretrack/sim/random.hpp"
 
 namespace scoretrack::persist {
@@ -77,6 +79,53 @@ TEST(SpatialHashGrid, TiesAreBrokenByTheSmallerId) {
   grid.insert(4, {-1, 0, 0});
   grid.insert(6, {0, 1, 0});
   EXPECT_EQ(grid.k_nearest({0, 0, 0}, 2), (std::vector<std::uint32_t>{4, 6}));
+}
+
+// The radius query the merge search uses, against a linear scan: random maps with erased and moved points,
+// radii from nothing to more than the map.
+TEST(SpatialHashGrid, WithinRadiusEqualsBruteForceAfterErasesAndMoves) {
+  sim::Rng rng(17);
+  for (const double cell : {0.2, 1.0, 5.0}) {
+    SpatialHashGrid grid(cell);
+    Points points;
+    for (std::uint32_t i = 0; i < 400; ++i) {
+      const Eigen::Vector3d p(rng.uniform(-15, 15), rng.uniform(-15, 15), rng.uniform(0, 2));
+      grid.insert(i, p);
+      points.emplace_back(i, p);
+    }
+    for (int m = 0; m < 150; ++m) {
+      const std::size_t j = rng.below(points.size());
+      if (m % 2) {
+        grid.erase(points[j].first);
+        points.erase(points.begin() + static_cast<std::ptrdiff_t>(j));
+      } else {
+        points[j].second += Eigen::Vector3d(rng.normal(0, 1), rng.normal(0, 1), 0);
+        grid.update(points[j].first, points[j].second);
+      }
+    }
+    ASSERT_EQ(grid.size(), points.size());
+    for (int q = 0; q < 200; ++q) {
+      const Eigen::Vector3d query(rng.uniform(-18, 18), rng.uniform(-18, 18), rng.uniform(-1, 3));
+      for (const double radius : {0.0, 0.3, 1.7, 6.0, 100.0}) {
+        ASSERT_EQ(grid.within(query, radius), brute_force_within(points, query, radius))
+            << "cell " << cell << " radius " << radius;
+      }
+      // A radius reaching just to a point finds it.
+      const auto& [id, p] = points[rng.below(points.size())];
+      const auto found = grid.within(query, (p - query).norm() * (1 + 1e-12));
+      EXPECT_NE(std::find(found.begin(), found.end(), id), found.end());
+      // Erased ids are gone from the nearest-neighbour query too.
+      ASSERT_EQ(grid.k_nearest(query, 7), brute_force_k_nearest(points, query, 7));
+    }
+  }
+}
+
+TEST(SpatialHashGrid, EraseOfAnUnknownIdThrows) {
+  SpatialHashGrid grid(1.0);
+  grid.insert(1, {0, 0, 0});
+  grid.erase(1);
+  EXPECT_EQ(grid.size(), 0u);
+  EXPECT_THROW(grid.erase(1), std::invalid_argument);
 }
 
 }  // namespace

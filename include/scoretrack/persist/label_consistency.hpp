@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "scoretrack/persist/map_purity.hpp"
 #include "scoretrack/persist/ois_config.hpp"
 #include "scoretrack/persist/ois_input.hpp"
 
@@ -56,14 +57,17 @@ struct ConsistencyReport {
   std::vector<double> bin_edges;
   std::vector<ConsistencyCounts> bins;  // bin i: [edge i, edge i+1)
   ConsistencyCounts all;                // every in-view pair, including those outside the bins
+  PurityCounts purity;                  // of the final maps, summed over the sequences
   struct PerSequence {
     std::string name;
     std::vector<ConsistencyCounts> bins;
     ConsistencyCounts all;
+    PurityCounts purity;
   };
   std::vector<PerSequence> sequences;
 };
 
+// Runs a fresh map over each sequence and counts label consistency and, of the final map, its purity.
 // Sequences are paired by name; frame counts must agree (InputError otherwise).
 ConsistencyReport evaluate_label_consistency(const std::vector<OisSequence>& input,
                                              const std::vector<GroundTruthSequence>& truth,

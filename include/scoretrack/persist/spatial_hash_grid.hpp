@@ -15,10 +15,14 @@ class SpatialHashGrid {
   // Ids must be unique; moving an id to a new position is update().
   void insert(std::uint32_t id, const Eigen::Vector3d& position);
   void update(std::uint32_t id, const Eigen::Vector3d& position);
+  void erase(std::uint32_t id);
   std::size_t size() const { return positions_.size(); }
 
   // The up to k ids nearest to query, nearest first; ties in distance are broken by the smaller id.
   std::vector<std::uint32_t> k_nearest(const Eigen::Vector3d& query, std::size_t k) const;
+
+  // Every id within radius of query (distance <= radius), nearest first, ties by the smaller id.
+  std::vector<std::uint32_t> within(const Eigen::Vector3d& query, double radius) const;
 
  private:
   struct CellKey {
@@ -45,5 +49,8 @@ class SpatialHashGrid {
 std::vector<std::uint32_t> brute_force_k_nearest(
     const std::vector<std::pair<std::uint32_t, Eigen::Vector3d>>& points, const Eigen::Vector3d& query,
     std::size_t k);
+std::vector<std::uint32_t> brute_force_within(
+    const std::vector<std::pair<std::uint32_t, Eigen::Vector3d>>& points, const Eigen::Vector3d& query,
+    double radius);
 
 }  // namespace scoretrack::persist
