@@ -31,7 +31,9 @@ TEST(BoxOverlap3d, IouIsSymmetricAndInTheUnitInterval) {
     EXPECT_GE(v, 0.0);
     EXPECT_LE(v, 1.0);
     // Overlap needs the centres within the sum of the half diagonals (the merge search relies on it).
-    if (v > 0.0) EXPECT_LT((a.center - b.center).norm(), half_diagonal(a) + half_diagonal(b));
+    if (v > 0.0) {
+      EXPECT_LT((a.center - b.center).norm(), half_diagonal(a) + half_diagonal(b));
+    }
   }
 }
 
