@@ -81,19 +81,88 @@ std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> pts) {
   return hull;
 }
 
+namespace {
+
+// The same algorithms on fixed-capacity polygons: the per-pair costs of association run without the heap.
+// Two quadrilaterals clip to at most 8 vertices; the hull of 8 points has at most 8.
+struct SmallPolygon {
+  std::array<Eigen::Vector2d, 16> p;
+  int n = 0;
+};
+
+double area(const SmallPolygon& poly) {
+  double twice = 0;
+  for (int i = 0; i < poly.n; ++i) {
+    const auto& a = poly.p[static_cast<std::size_t>(i)];
+    const auto& b = poly.p[static_cast<std::size_t>((i + 1) % poly.n)];
+    twice += a.x() * b.y() - a.y() * b.x();
+  }
+  return twice / 2;
+}
+
+SmallPolygon clip(SmallPolygon subject, const std::array<Eigen::Vector2d, 4>& clip_ccw) {
+  SmallPolygon next;
+  for (std::size_t e = 0; e < 4 && subject.n > 0; ++e) {
+    const Eigen::Vector2d& a = clip_ccw[e];
+    const Eigen::Vector2d& b = clip_ccw[(e + 1) % 4];
+    next.n = 0;
+    for (int i = 0; i < subject.n; ++i) {
+      const Eigen::Vector2d& p = subject.p[static_cast<std::size_t>(i)];
+      const Eigen::Vector2d& q = subject.p[static_cast<std::size_t>((i + 1) % subject.n)];
+      const double sp = cross(a, b, p);
+      const double sq = cross(a, b, q);
+      if (sp >= 0 && next.n < 16) next.p[static_cast<std::size_t>(next.n++)] = p;
+      if ((sp >= 0) != (sq >= 0) && next.n < 16)
+        next.p[static_cast<std::size_t>(next.n++)] = p + (q - p) * (sp / (sp - sq));
+    }
+    subject = next;
+  }
+  return subject;
+}
+
+double hull_area(std::array<Eigen::Vector2d, 8> pts) {
+  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  SmallPolygon hull;
+  int k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull.p[static_cast<std::size_t>(k - 2)], hull.p[static_cast<std::size_t>(k - 1)],
+                           pts[i]) <= 0)
+      --k;
+    hull.p[static_cast<std::size_t>(k++)] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, lower = static_cast<std::size_t>(k) + 1; i-- > 0;) {
+    while (static_cast<std::size_t>(k) >= lower &&
+           cross(hull.p[static_cast<std::size_t>(k - 2)], hull.p[static_cast<std::size_t>(k - 1)], pts[i]) <=
+               0)
+      --k;
+    hull.p[static_cast<std::size_t>(k++)] = pts[i];
+  }
+  hull.n = k - 1;
+  return area(hull);
+}
+
+}  // namespace
+
 Overlap overlap(const BevBox& a, const BevBox& b) {
   const auto ca = corners(a);
   const auto cb = corners(b);
-  std::vector<Eigen::Vector2d> pa(ca.begin(), ca.end());
-  std::vector<Eigen::Vector2d> pb(cb.begin(), cb.end());
   Overlap o;
   const double area_a = a.length * a.width;
   const double area_b = b.length * b.width;
-  o.intersection = std::max(0.0, polygon_area(clip_convex(pa, pb)));
+  // Boxes whose centres are farther apart than their half diagonals together cannot intersect.
+  const double reach = (std::hypot(a.length, a.width) + std::hypot(b.length, b.width)) / 2;
+  if ((a.centre - b.centre).norm() < reach) {
+    SmallPolygon subject;
+    for (const auto& c : ca) subject.p[static_cast<std::size_t>(subject.n++)] = c;
+    o.intersection = std::max(0.0, area(clip(subject, cb)));
+  }
   o.union_area = area_a + area_b - o.intersection;
-  std::vector<Eigen::Vector2d> all = pa;
-  all.insert(all.end(), pb.begin(), pb.end());
-  o.hull = std::max(polygon_area(convex_hull(std::move(all))), o.union_area);
+  std::array<Eigen::Vector2d, 8> all;
+  std::copy(ca.begin(), ca.end(), all.begin());
+  std::copy(cb.begin(), cb.end(), all.begin() + 4);
+  o.hull = std::max(hull_area(all), o.union_area);
   return o;
 }
 
