@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Benchmark of `scoretrack track` on a val-scale detection file (150 scenes x 40 samples x 500 boxes,
 # about 1.3 GB), generated once by `scoretrack simulate` and cached. Prints wall seconds, input MB/s and
-# peak RSS of the whole command for each preset, next to the same-run baseline of reading the file once
+# peak RSS of the whole command for each preset (scoretrack: the Kalman tracker), next to the same-run baseline of reading the file once
 # (`cat > /dev/null`, the I/O floor). Targets: at most 4 s wall and 300 MB peak RSS.
 # Usage: scripts/bench_track.sh [DATA_DIR]      (BASELINE_PYTHON=1 adds Python's json.load)
 set -euo pipefail
@@ -22,7 +22,7 @@ measure() { # label, command...
     'BEGIN { printf "%-38s %7.2f s  %7.0f MB/s  %6.0f MB peak RSS\n", l, w, mb / w, rss / 1024 }'
 }
 measure "baseline: cat > /dev/null" cat "$det"
-for preset in centerpoint cbmot-count cbmot-score; do
+for preset in centerpoint cbmot-count cbmot-score scoretrack; do
   measure "track --config $preset" "$bin" -q track --detections "$det" --frames "$data/frames_meta.json" \
     --config "$root/configs/$preset.json" --output "$out/tracks.json"
 done

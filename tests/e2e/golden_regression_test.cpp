@@ -85,7 +85,7 @@ TEST_P(GoldenRegression, TrackingOutputAndMetricsEqualTheGoldens) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, GoldenRegression,
-                         ::testing::Values("centerpoint", "cbmot-count", "cbmot-score"),
+                         ::testing::Values("centerpoint", "cbmot-count", "cbmot-score", "scoretrack"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n) c = c == '-' ? '_' : c;
