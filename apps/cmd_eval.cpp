@@ -3,14 +3,13 @@
 
 #include <chrono>
 #include <filesystem>
-#include <future>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
-#include "scoretrack/eval/evaluate.hpp"
 #include "scoretrack/eval/metrics_output.hpp"
+#include "scoretrack/eval/run_evaluation.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 
 namespace scoretrack::app {
@@ -41,13 +40,7 @@ void run_eval(const EvalArgs& a) {
   const auto start = clock::now();
   eval::EvalOptions options;
   options.threads = a.threads;
-  if (a.compat == "1.4" || a.compat == "1.4.0") {
-    options.compat = eval::MotmetricsCompat::v1_4;
-  } else if (a.compat == "1.1" || a.compat == "1.1.3") {
-    options.compat = eval::MotmetricsCompat::v1_1;
-  } else {
-    throw ConfigError("--motmetrics-compat: expected 1.4 or 1.1, got '" + a.compat + "'");
-  }
+  options.compat = eval::parse_motmetrics_compat(a.compat);
   const eval::EvalConfig cfg =
       a.config.empty() ? eval::default_eval_config() : eval::load_eval_config(a.config);
   if (!std::filesystem::is_regular_file(a.results))
@@ -56,56 +49,14 @@ void run_eval(const EvalArgs& a) {
 
   eval::GtLoadRequest req{a.dataroot, a.version, a.split, comma_list(a.scenes)};
   if (!a.scenes.empty() && req.scenes.empty()) throw ConfigError("--scenes: no scene names given");
-  // The tables and the submission are independent reads: load them side by side.
-  auto results_future =
-      std::async(std::launch::async, [&] { return eval::read_tracking_submission(a.results); });
-  eval::GroundTruth gt;
-  try {
-    gt = eval::load_ground_truth(req);
-  } catch (...) {
-    if (results_future.valid()) results_future.wait();
-    throw;
-  }
-  spdlog::info("ground truth: {} scenes, {} samples ({:.2f} s)", gt.scenes.size(), gt.num_samples(),
-               std::chrono::duration<double>(clock::now() - start).count());
-  eval::TrackingResults results = results_future.get();
-  eval::validate_tracking_results(results, gt, cfg, a.results);
-  spdlog::info("results: {} samples ({:.2f} s)", results.samples.size(),
-               std::chrono::duration<double>(clock::now() - start).count());
+  const auto prepared = eval::prepare_evaluation(
+      req, cfg, [&] { return eval::read_tracking_submission(a.results); }, a.results, options.threads);
+  const auto output = eval::run_evaluation(prepared, cfg, options, a.per_scene);
+  eval::write_evaluation_files(a.output_dir, output);
 
-  eval::FilterCounts gc, pc;
-  const auto scenes = eval::build_scene_tracks(gt, results, cfg, &gc, &pc, options.threads);
-  spdlog::info("GT boxes: {} -> range {} -> points {} -> racks {} -> interpolated {}", gc.total,
-               gc.after_range, gc.after_points, gc.after_racks, gc.after_interpolation);
-  spdlog::info("predicted boxes: {} -> range {} -> racks {} -> interpolated {}", pc.total, pc.after_range,
-               pc.after_racks, pc.after_interpolation);
-  eval::EvalResult result = eval::evaluate_tracks(scenes, cfg, options);
-  result.meta_json = results.meta_json;
-
-  std::vector<std::pair<std::string, eval::EvalResult>> per_scene;
-  if (a.per_scene) {
-    per_scene.reserve(scenes.size());
-    for (const auto& s : scenes) per_scene.emplace_back(s.name, eval::evaluate_tracks({s}, cfg, options));
-  }
-
-  // Everything is computed before the first byte is written; all files appear together or none.
-  const std::filesystem::path out_dir = a.output_dir;
-  std::filesystem::create_directories(out_dir);
-  std::vector<std::pair<std::filesystem::path, std::string>> files = {
-      {out_dir / "metrics_summary.json", eval::metrics_summary_json(result)},
-      {out_dir / "metrics_details.json", eval::metrics_details_json(result)}};
-  if (a.per_scene)
-    files.emplace_back(out_dir / "metrics_per_scene.json", eval::per_scene_metrics_json(per_scene));
-  std::vector<io::AtomicFile> pending;
-  pending.reserve(files.size());
-  for (const auto& [path, text] : files) {
-    pending.emplace_back(path);
-    pending.back().write(text);
-  }
-  for (auto& f : pending) f.commit();
-
-  std::cout << eval::format_metrics_table(result) << std::flush;
-  spdlog::info("wrote {} ({:.2f} s in total)", (out_dir / "metrics_summary.json").string(),
+  std::cout << eval::format_metrics_table(output.result) << std::flush;
+  spdlog::info("wrote {} ({:.2f} s in total)",
+               (std::filesystem::path(a.output_dir) / "metrics_summary.json").string(),
                std::chrono::duration<double>(clock::now() - start).count());
 }
 

@@ -66,12 +66,7 @@ void run_sweep(const SweepArgs& a) {
   if (a.out.empty()) throw ConfigError("sweep needs --out DIR");
   io::check_output_directory(a.out, "--out");
   tracking::TrackerConfig base;
-  if (!a.config.empty()) {
-    if (auto p = tracking::preset(a.config))
-      base = *p;
-    else
-      base = tracking::load_config_file(a.config);
-  }
+  if (!a.config.empty()) base = tracking::load_config(a.config);  // a preset name or a file
   std::vector<sweep::GridAxis> axes;
   if (!a.grid_file.empty()) axes = sweep::load_grid_file(a.grid_file);
   for (const auto& g : a.grids) axes.push_back(sweep::parse_axis(g));
@@ -99,11 +94,12 @@ void run_sweep(const SweepArgs& a) {
   sweep::SweepData data;
   if (!plan.todo.empty() || a.per_class) {
     const auto t0 = std::chrono::steady_clock::now();
-    inputs = sweep::load_sweep_inputs({.detections = a.detections,
-                                       .dataroot = a.dataroot,
-                                       .version = a.version,
-                                       .split = a.split,
-                                       .eval_config = a.eval_config});
+    const sweep::SweepInputRequest request{.detections = a.detections,
+                                           .dataroot = a.dataroot,
+                                           .version = a.version,
+                                           .split = a.split,
+                                           .eval_config = a.eval_config};
+    inputs = sweep::load_sweep_inputs(request);
     data = inputs->data();
     const auto& ds = inputs->detections.stats();
     spdlog::info(
@@ -111,21 +107,7 @@ void run_sweep(const SweepArgs& a) {
         "boxes)",
         inputs->gt.scenes.size(), inputs->gt.num_samples(), ds.boxes, since(t0),
         inputs->detections.memory_bytes() / 1e6);
-    if (ds.frames_without_detections) {
-      spdlog::warn("{} of {} frames have no detections in {}; tracked as empty frames",
-                   ds.frames_without_detections, inputs->detections.size(), a.detections);
-    }
-    if (ds.extra_samples && !a.ignore_extra) {
-      throw InputError(a.detections, "results",
-                       std::to_string(ds.extra_samples) + " samples are not in split " + a.split +
-                           " (--ignore-extra-samples skips them)");
-    }
-    if (ds.extra_samples) {
-      spdlog::warn("{} samples of {} are not in split {}; skipped", ds.extra_samples, a.detections, a.split);
-    }
-    if (ds.boxes == 0) {
-      throw InputError(a.detections, "results", "no detections for any sample of split " + a.split);
-    }
+    sweep::check_sweep_inputs(*inputs, request, a.ignore_extra);
   }
 
   auto all_rows = [&](const std::vector<sweep::SweepRow>& finished) {

@@ -47,12 +47,7 @@ std::pair<std::string, std::string> key_value(const std::string& s, const char* 
 
 tracking::TrackerConfig effective_config(const TrackArgs& a) {
   tracking::TrackerConfig c;
-  if (!a.config.empty()) {
-    if (auto p = tracking::preset(a.config))
-      c = *p;  // a bare preset name is accepted too
-    else
-      c = tracking::load_config_file(a.config);
-  }
+  if (!a.config.empty()) c = tracking::load_config(a.config);  // a preset name or a file
   const std::pair<const char*, const std::string*> flags[] = {{"lifecycle", &a.lifecycle},
                                                               {"score_update", &a.score_update},
                                                               {"decay", &a.decay},
@@ -106,42 +101,17 @@ void run_track(const TrackArgs& a) {
         config.max_boxes_per_sample);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<io::Frame> frames;
-  if (!a.frames.empty()) {
-    if (!a.dataroot.empty()) throw ConfigError("give either --frames or --dataroot, not both");
-    if (!a.scenes.empty() || !a.split.empty()) {
-      throw ConfigError(
-          "--split and --scenes select scenes from the tables (--dataroot); with --frames the "
-          "frame list decides");
-    }
-    frames = io::read_frames_meta(a.frames);
-  } else if (!a.dataroot.empty()) {
-    if (!a.scenes.empty() && !a.split.empty()) throw ConfigError("give either --split or --scenes, not both");
-    if (!a.scenes.empty()) {
-      frames = io::frames_from_tables(a.dataroot, a.version, split_list(a.scenes),
-                                      io::SceneSelection::all_required);
-    } else if (!a.split.empty()) {
-      frames = io::frames_from_tables(a.dataroot, a.version,
-                                      io::resolve_split(a.split, a.version, a.dataroot + "/" + a.version),
-                                      io::SceneSelection::present_only);
-    } else {
-      throw ConfigError("--dataroot needs --split or --scenes");
-    }
-  } else {
-    throw ConfigError("track needs a frame order: --frames FILE or --dataroot DIR --split S");
-  }
+  const std::vector<io::Frame> frames = io::resolve_frames({.frames = a.frames,
+                                                            .dataroot = a.dataroot,
+                                                            .version = a.version,
+                                                            .split = a.split,
+                                                            .scenes = split_list(a.scenes)});
 
   tracking::TrackRunOptions options;
   options.ignore_extra_samples = a.ignore_extra;
   for (const auto& kv : a.meta) {
     const auto [key, value] = key_value(kv, "--meta");
-    static constexpr std::string_view kMetaKeys[] = {"use_camera", "use_lidar", "use_radar", "use_map",
-                                                     "use_external"};
-    if (std::find(std::begin(kMetaKeys), std::end(kMetaKeys), key) == std::end(kMetaKeys)) {
-      throw ConfigError("--meta " + key +
-                        ": not a nuScenes meta key (use_camera, use_lidar, use_radar, use_map, "
-                        "use_external)");
-    }
+    tracking::check_meta_key(key, "--meta ");
     if (value != "true" && value != "false") throw ConfigError("--meta " + key + " expects true or false");
     options.meta_overrides[key] = value == "true";
   }
@@ -150,17 +120,7 @@ void run_track(const TrackArgs& a) {
   const auto stats = tracking::track_file(config, a.detections, frames, a.output, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  if (stats.frames_without_detections) {
-    spdlog::warn("{} of {} frames have no detections in {}; tracked as empty frames",
-                 stats.frames_without_detections, stats.frames, a.detections);
-  }
-  if (stats.extra_samples)
-    spdlog::warn("{} samples of {} are not in the frame list and were skipped", stats.extra_samples,
-                 a.detections);
-  if (stats.boxes_dropped_over_limit) {
-    spdlog::warn("{} boxes dropped in {} samples over the limit of {} boxes per sample",
-                 stats.boxes_dropped_over_limit, stats.samples_over_limit, config.max_boxes_per_sample);
-  }
+  tracking::report_track_stats(stats, config, a.detections);
   spdlog::info("tracked {} frames in {} scenes: {} detections in, {} boxes in {} tracks out -> {} ({:.2f} s)",
                stats.frames, stats.scenes, stats.detections_read, stats.boxes_written, stats.tracks, a.output,
                seconds);

@@ -2,7 +2,8 @@
 # Installs the Debian packages scoretrack builds with, if any is missing. Run as root on Debian 12.
 set -euo pipefail
 packages=(build-essential cmake libsimdjson-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
-          libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev time)
+          libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev time
+          pybind11-dev python3-dev python3-pytest python3-setuptools python3-wheel python3-pip)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

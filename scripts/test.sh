@@ -8,3 +8,17 @@ BUILD_DIR=${BUILD_DIR:-$root/build-test} BUILD_TYPE=RelWithDebInfo \
   "$root/scripts/build.sh" -DSCORETRACK_SANITIZE=ON -DSCORETRACK_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
 cd "${BUILD_DIR:-$root/build-test}"
 ctest --output-on-failure -j"$(nproc)" --timeout 600
+
+# The Python package (python/): its own unsanitized build tree, since an unsanitized interpreter cannot
+# load an ASan-instrumented module without LD_PRELOAD. Installed with pip (as `pip install .` does, into
+# a scratch directory) and tested with pytest, against the CLI of the same tree.
+PYTHON=${PYTHON:-/usr/bin/python3}  # Debian's interpreter; any other works the same
+py_build=${PY_BUILD_DIR:-$root/build-py}
+BUILD_DIR=$py_build BUILD_TYPE=RelWithDebInfo "$root/scripts/build.sh" -DSCORETRACK_PYTHON=ON \
+  -DSCORETRACK_BUILD_TESTS=OFF -DSCORETRACK_BUILD_BENCH=OFF "-DPython_EXECUTABLE=$PYTHON" \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g0 -DNDEBUG"
+rm -rf "$py_build/site"
+(cd "$root" && SCORETRACK_CMAKE_BUILD_DIR=$py_build "$PYTHON" -m pip install --quiet --no-build-isolation \
+  --no-deps --target "$py_build/site" .)
+PYTHONPATH=$py_build/site SCORETRACK_BINARY=$py_build/scoretrack \
+  "$PYTHON" -m pytest -q -p no:cacheprovider "$root/tests/python"

@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/io/splits.hpp"
 
 namespace scoretrack::io {
 
@@ -185,6 +186,28 @@ std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, con
     throw InputError((dir / "scene.json").string(), "", "none of the selected scenes is in the database");
   validate_frames(frames, sample_file);
   return frames;
+}
+
+std::vector<Frame> resolve_frames(const FrameSource& a) {
+  if (!a.frames.empty()) {
+    if (!a.dataroot.empty()) throw ConfigError("give either --frames or --dataroot, not both");
+    if (!a.scenes.empty() || !a.split.empty()) {
+      throw ConfigError(
+          "--split and --scenes select scenes from the tables (--dataroot); with --frames the "
+          "frame list decides");
+    }
+    return read_frames_meta(a.frames);
+  }
+  if (a.dataroot.empty()) {
+    throw ConfigError("track needs a frame order: --frames FILE or --dataroot DIR --split S");
+  }
+  if (!a.scenes.empty() && !a.split.empty()) throw ConfigError("give either --split or --scenes, not both");
+  if (!a.scenes.empty())
+    return frames_from_tables(a.dataroot, a.version, a.scenes, SceneSelection::all_required);
+  if (a.split.empty()) throw ConfigError("--dataroot needs --split or --scenes");
+  return frames_from_tables(a.dataroot, a.version,
+                            resolve_split(a.split, a.version, a.dataroot + "/" + a.version),
+                            SceneSelection::present_only);
 }
 
 }  // namespace scoretrack::io

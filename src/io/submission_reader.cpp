@@ -398,6 +398,36 @@ void read_numbers(element v, std::array<double, N>& out, const char* field, cons
 
 }  // namespace
 
+std::string check_box_values(SubmissionBox& box, const SubmissionReaderOptions& options) {
+  // A detector's confidence; the score lifecycle assumes [0, 1]. (The devkit accepts any tracking_score,
+  // so tracking files are not checked.)
+  if (options.kind == SubmissionKind::detection && !(box.score >= 0.0 && box.score <= 1.0)) {
+    return "\"detection_score\" must be in [0, 1], is " + std::to_string(box.score);
+  }
+  if (options.reject_negative_sizes) {
+    for (double s : box.size) {
+      if (s < 0) return "negative size";
+    }
+  }
+  if (options.rotation_norm_tolerance >= 0) {
+    const auto& q = box.rotation;
+    const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (!(std::abs(norm - 1.0) <= options.rotation_norm_tolerance)) {
+      return "rotation quaternion has norm " + std::to_string(norm) + ", far from 1";
+    }
+    if (norm != 1.0) {
+      for (double& c : box.rotation) c /= norm;
+    }
+  }
+  return {};
+}
+
+std::string numeric_tracking_id(std::string json_text, bool is_integer, double value) {
+  if (!is_integer && value == std::trunc(value) && std::abs(value) < 9e15)
+    json_text = std::to_string(static_cast<std::int64_t>(value));
+  return "\x01" + json_text;
+}
+
 std::span<const SubmissionBox> SubmissionReader::read(const SampleSlice& sample) {
   auto& impl = *impl_;
   const std::size_t len = static_cast<std::size_t>(sample.length);
@@ -474,23 +504,16 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
         if (v.get_double().get(box.score) || !std::isfinite(box.score)) {
           fail_box(concat("\"", key, "\" must be a finite number"));
         }
-        // A detector's confidence; the score lifecycle assumes [0, 1]. (The devkit accepts any
-        // tracking_score, so tracking files are not checked.)
-        if (!tracking && !(box.score >= 0.0 && box.score <= 1.0)) {
-          fail_box(concat("\"", key, "\" must be in [0, 1], is ", std::to_string(box.score)));
-        }
         has_score = true;
       } else if (tracking && key == "tracking_id") {
         if (v.get_string().get(box.tracking_id)) {
           // The devkit takes any JSON value as an id; a number stays distinct from the string of its digits.
           if (!v.is_number()) fail_box("\"tracking_id\" must be a string or a number");
           // Python's dicts equate 7 with 7.0 (and 0 with -0.0): integral values get one spelling.
-          std::string text = simdjson::minify(v);
           double d = 0;
-          if (!v.is_int64() && !v.is_uint64() && !v.get_double().get(d) && d == std::trunc(d) &&
-              std::abs(d) < 9e15)
-            text = std::to_string(static_cast<std::int64_t>(d));
-          impl.non_string_ids.push_back("\x01" + text);
+          const bool integer = v.is_int64() || v.is_uint64();
+          if (!integer) (void)v.get_double().get(d);
+          impl.non_string_ids.push_back(numeric_tracking_id(simdjson::minify(v), integer, d));
           box.tracking_id = impl.non_string_ids.back();
         }
         has_id = true;
@@ -518,21 +541,7 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
                           : (tracking && !has_token)  ? "sample_token"
                                                       : nullptr;
     if (missing) fail_box(std::string("missing field \"") + missing + "\"");
-    if (options_.reject_negative_sizes) {
-      for (double s : box.size) {
-        if (s < 0) fail_box("negative size");
-      }
-    }
-    if (options_.rotation_norm_tolerance >= 0) {
-      const auto& q = box.rotation;
-      const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-      if (!(std::abs(norm - 1.0) <= options_.rotation_norm_tolerance)) {
-        fail_box("rotation quaternion has norm " + std::to_string(norm) + ", far from 1");
-      }
-      if (norm != 1.0) {
-        for (double& c : box.rotation) c /= norm;
-      }
-    }
+    if (const std::string error = check_box_values(box, options_); !error.empty()) fail_box(error);
     impl.boxes.push_back(box);
     ++box_index;
   }

@@ -1,5 +1,9 @@
 #include "scoretrack/sweep/sweep_inputs.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include "scoretrack/core/error.hpp"
+
 namespace scoretrack::sweep {
 
 std::vector<io::Frame> frames_of(const eval::GroundTruth& gt) {
@@ -31,6 +35,28 @@ SweepInputs load_sweep_inputs(const SweepInputRequest& r) {
   in.scene_gts = split_by_scene(in.gt);
   in.detections = DetectionStore(r.detections, frames_of(in.gt));
   return in;
+}
+
+void check_sweep_inputs(const SweepInputs& inputs, const SweepInputRequest& request,
+                        bool ignore_extra_samples) {
+  const auto& ds = inputs.detections.stats();
+  const std::string detections = request.detections.string();
+  if (ds.frames_without_detections) {
+    spdlog::warn("{} of {} frames have no detections in {}; tracked as empty frames",
+                 ds.frames_without_detections, inputs.detections.size(), detections);
+  }
+  if (ds.extra_samples && !ignore_extra_samples) {
+    throw InputError(detections, "results",
+                     std::to_string(ds.extra_samples) + " samples are not in split " + request.split +
+                         " (--ignore-extra-samples skips them)");
+  }
+  if (ds.extra_samples) {
+    spdlog::warn("{} samples of {} are not in split {}; skipped", ds.extra_samples, detections,
+                 request.split);
+  }
+  if (ds.boxes == 0) {
+    throw InputError(detections, "results", "no detections for any sample of split " + request.split);
+  }
 }
 
 }  // namespace scoretrack::sweep

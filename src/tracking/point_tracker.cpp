@@ -132,7 +132,7 @@ const std::vector<TrackOutput>& PointTracker::step(std::span<const Box> detectio
 void PointTracker::emit() {
   for (const Tracklet& t : tracks_) {
     if (t.active >= config_.min_hits && config_.output_classes.contains(t.box.name))
-      out_.push_back({t.box, t.id});
+      out_.push_back({t.box, t.id, t.age, t.active});
   }
 }
 

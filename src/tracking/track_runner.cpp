@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <thread>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "scoretrack/core/bounded_queue.hpp"
@@ -16,21 +17,16 @@
 
 namespace scoretrack::tracking {
 
-FrameLoop::FrameLoop(const TrackerConfig& config, FrameSink sink)
-    : sink_(std::move(sink)), limit_(static_cast<std::size_t>(config.max_boxes_per_sample)) {
+FrameTracker::FrameTracker(const TrackerConfig& config)
+    : limit_(static_cast<std::size_t>(config.max_boxes_per_sample)) {
   for (const auto& c : split_by_class(config)) trackers_.push_back(make_tracker(c));
 }
 
-void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool found) {
-  if (frame.first) {
-    for (auto& t : trackers_) t->reset();
-    last_timestamp_ = frame.timestamp;
-    ++stats_.scenes;
-  }
-  const double lag = frame.timestamp - last_timestamp_;
-  last_timestamp_ = frame.timestamp;
-  if (!found) ++stats_.frames_without_detections;
-  stats_.detections_read += dets.size();
+void FrameTracker::reset() {
+  for (auto& t : trackers_) t->reset();
+}
+
+std::span<const TrackOutput> FrameTracker::step(std::span<const Box> dets, double lag) {
   // Every tracker sees the whole frame (an empty frame ends all tracklets, as in the references).
   const std::vector<TrackOutput>* stepped = &merged_;
   if (trackers_.size() == 1) {
@@ -46,21 +42,35 @@ void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool 
     }
   }
   const auto& out = *stepped;
-  std::span<const TrackOutput> written(out);
-  if (out.size() > limit_) {
-    // Keep the highest scores, in their original order (stable on ties).
-    order_.resize(out.size());
-    std::iota(order_.begin(), order_.end(), 0);
-    std::stable_sort(order_.begin(), order_.end(),
-                     [&](std::size_t a, std::size_t b) { return out[a].box.score > out[b].box.score; });
-    order_.resize(limit_);
-    std::sort(order_.begin(), order_.end());
-    limited_.clear();
-    for (std::size_t i : order_) limited_.push_back(out[i]);
-    stats_.boxes_dropped_over_limit += out.size() - limit_;
-    ++stats_.samples_over_limit;
-    written = limited_;
+  if (out.size() <= limit_) return out;
+  // Keep the highest scores, in their original order (stable on ties).
+  order_.resize(out.size());
+  std::iota(order_.begin(), order_.end(), 0);
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](std::size_t a, std::size_t b) { return out[a].box.score > out[b].box.score; });
+  order_.resize(limit_);
+  std::sort(order_.begin(), order_.end());
+  limited_.clear();
+  for (std::size_t i : order_) limited_.push_back(out[i]);
+  boxes_dropped_ += out.size() - limit_;
+  ++samples_over_limit_;
+  return limited_;
+}
+
+FrameLoop::FrameLoop(const TrackerConfig& config, FrameSink sink)
+    : tracker_(config), sink_(std::move(sink)) {}
+
+void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool found) {
+  if (frame.first) {
+    tracker_.reset();
+    last_timestamp_ = frame.timestamp;
+    ++stats_.scenes;
   }
+  const double lag = frame.timestamp - last_timestamp_;
+  last_timestamp_ = frame.timestamp;
+  if (!found) ++stats_.frames_without_detections;
+  stats_.detections_read += dets.size();
+  const std::span<const TrackOutput> written = tracker_.step(dets, lag);
   for (const auto& b : written) {
     if (b.id >= id_written_.size())
       id_written_.resize(std::max<std::size_t>(2 * id_written_.size(), b.id + 1));
@@ -72,6 +82,35 @@ void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool 
   stats_.boxes_written += written.size();
   sink_(frame, written);
   ++stats_.frames;
+}
+
+TrackRunStats FrameLoop::stats() const {
+  TrackRunStats s = stats_;
+  s.boxes_dropped_over_limit = tracker_.boxes_dropped_over_limit();
+  s.samples_over_limit = tracker_.samples_over_limit();
+  return s;
+}
+
+void report_track_stats(const TrackRunStats& stats, const TrackerConfig& config, const std::string& source) {
+  if (stats.frames_without_detections) {
+    spdlog::warn("{} of {} frames have no detections in {}; tracked as empty frames",
+                 stats.frames_without_detections, stats.frames, source);
+  }
+  if (stats.extra_samples)
+    spdlog::warn("{} samples of {} are not in the frame list and were skipped", stats.extra_samples, source);
+  if (stats.boxes_dropped_over_limit) {
+    spdlog::warn("{} boxes dropped in {} samples over the limit of {} boxes per sample",
+                 stats.boxes_dropped_over_limit, stats.samples_over_limit, config.max_boxes_per_sample);
+  }
+}
+
+void check_meta_key(const std::string& key, const std::string& prefix) {
+  static constexpr std::string_view kMetaKeys[] = {"use_camera", "use_lidar", "use_radar", "use_map",
+                                                   "use_external"};
+  if (std::find(std::begin(kMetaKeys), std::end(kMetaKeys), key) == std::end(kMetaKeys)) {
+    throw ConfigError(prefix + key +
+                      ": not a nuScenes meta key (use_camera, use_lidar, use_radar, use_map, use_external)");
+  }
 }
 
 std::string output_meta_json(const std::optional<std::string>& detection_meta,
@@ -114,18 +153,13 @@ struct TrackingStopped {};
 
 }  // namespace
 
-TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::path& detections,
-                         const std::vector<io::Frame>& frames, const std::filesystem::path& output,
-                         const TrackRunOptions& options) {
+TrackRunStats track_detections(const TrackerConfig& config, const std::filesystem::path& detections,
+                               const std::vector<io::Frame>& frames, const FrameSink& sink,
+                               const TrackRunOptions& options, std::string& meta_json) {
   std::unordered_set<std::string_view> frame_tokens;
   frame_tokens.reserve(frames.size());
   for (const auto& f : frames) frame_tokens.insert(f.token);
 
-  std::optional<io::TrackingWriter> writer;
-  writer.emplace(output);
-  auto sink = [&](const io::Frame& frame, std::span<const TrackOutput> written) {
-    writer->write_sample(frame.token, written);
-  };
   FrameLoop loop(config, sink);
 
   // Three stages on their own threads: this one reads and parses, `tracking` runs the frame loop, the
@@ -199,7 +233,57 @@ TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::pat
   if (tracking_error) std::rethrow_exception(tracking_error);
   TrackRunStats stats = loop.stats();
   stats.extra_samples = extra;
-  writer->finish(output_meta_json(reader->meta_json(), options.meta_overrides, detections.string()));
+  meta_json = output_meta_json(reader->meta_json(), options.meta_overrides, detections.string());
+  return stats;
+}
+
+TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::path& detections,
+                         const std::vector<io::Frame>& frames, const std::filesystem::path& output,
+                         const TrackRunOptions& options) {
+  io::TrackingWriter writer(output);
+  auto sink = [&](const io::Frame& frame, std::span<const TrackOutput> written) {
+    writer.write_sample(frame.token, written);
+  };
+  std::string meta;
+  const TrackRunStats stats = track_detections(config, detections, frames, sink, options, meta);
+  writer.finish(meta);
+  return stats;
+}
+
+TrackRunStats track_detection_samples(const TrackerConfig& config, const DetectionSamples& detections,
+                                      const std::string& source, const std::vector<io::Frame>& frames,
+                                      const FrameSink& sink, const TrackRunOptions& options,
+                                      std::string& meta_json) {
+  std::unordered_set<std::string_view> frame_tokens;
+  frame_tokens.reserve(frames.size());
+  for (const auto& f : frames) frame_tokens.insert(f.token);
+  std::unordered_map<std::string_view, std::size_t> index;
+  index.reserve(detections.samples.size());
+  std::size_t extra = 0;
+  for (std::size_t i = 0; i < detections.samples.size(); ++i) {
+    const std::string& token = detections.samples[i].first;
+    if (!frame_tokens.count(token)) {
+      if (!options.ignore_extra_samples) {
+        throw InputError(source, "sample " + token,
+                         "not in the frame list (use --ignore-extra-samples to skip such samples)");
+      }
+      ++extra;
+    }
+    if (!index.emplace(token, i).second)
+      throw InputError(source, "sample " + token, "duplicate sample token");
+  }
+  meta_json = output_meta_json(detections.meta_json, options.meta_overrides, source);
+  FrameLoop loop(config, sink);
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const auto it = index.find(frames[f].token);
+    if (it == index.end())
+      loop.process(frames[f], {}, false);
+    else
+      loop.process(frames[f], detections.samples[it->second].second, true);
+    if (options.progress) options.progress(f + 1, frames.size());
+  }
+  TrackRunStats stats = loop.stats();
+  stats.extra_samples = extra;
   return stats;
 }
 

@@ -396,4 +396,9 @@ void validate(const TrackerConfig& c) {
   kalman::validate(c.kalman);
 }
 
+TrackerConfig load_config(const std::string& name_or_path) {
+  if (auto p = preset(name_or_path)) return *p;
+  return load_config_file(name_or_path);
+}
+
 }  // namespace scoretrack::tracking

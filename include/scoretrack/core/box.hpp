@@ -21,10 +21,13 @@ struct Box {
   double score = 0.0;
 };
 
-// A box written by a tracker: the box (box.score is the tracking score) and its track's id.
+// A box written by a tracker: the box (box.score is the tracking score), its track's id, and the
+// tracklet's age (1 = matched this frame) and activity counter, as the reference trackers report them.
 struct TrackedBox {
   Box box;
   std::uint64_t id = 0;
+  int age = 1;
+  int active = 0;
 };
 
 }  // namespace scoretrack

@@ -20,11 +20,17 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Bad input data: the message names the file and the place inside it.
+// Bad input data: the message names the file and the place inside it (kept apart too, for bindings).
 class InputError : public Error {
  public:
   InputError(const std::string& file, const std::string& place, const std::string& what)
-      : Error(file + (place.empty() ? "" : ": " + place) + ": " + what) {}
+      : Error(file + (place.empty() ? "" : ": " + place) + ": " + what), file_(file), place_(place) {}
+  const std::string& file() const { return file_; }
+  const std::string& place() const { return place_; }
+
+ private:
+  std::string file_;
+  std::string place_;
 };
 
 // Invalid parameters (config files, flags, grids).

@@ -26,6 +26,19 @@ std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, con
                                       const std::vector<std::string>& scene_names,
                                       SceneSelection selection = SceneSelection::all_required);
 
+// Where `track` takes its frame order from: a frames_meta.json, or the tables of DATAROOT/VERSION with a
+// split (the database's scenes it lists) or an explicit scene list (all must exist).
+struct FrameSource {
+  std::string frames;  // frames_meta.json
+  std::string dataroot;
+  std::string version = "v1.0-trainval";
+  std::string split;
+  std::vector<std::string> scenes;
+};
+
+// The frames of `source`; ConfigError (naming the CLI flags) when it gives none or contradictory choices.
+std::vector<Frame> resolve_frames(const FrameSource& source);
+
 // The checks read_frames_meta applies, for frame lists from any source; throws InputError naming `source`.
 void validate_frames(const std::vector<Frame>& frames, const std::string& source);
 

@@ -52,6 +52,15 @@ struct ScanVisitor {
   std::function<void(const SampleSlice& sample, std::span<const SubmissionBox> boxes)> on_parsed;
 };
 
+// The value checks applied to every box once its fields are read (shared with in-memory inputs): a
+// detection score in [0, 1], no negative size (if options say so), a rotation norm within the tolerance
+// (the rotation is then normalised). Returns the error message, or an empty string.
+std::string check_box_values(SubmissionBox& box, const SubmissionReaderOptions& options);
+
+// The key a tracking id given as a number is compared by (never equal to a string id): its JSON text,
+// with integral values in one spelling as Python's dicts equate 7 and 7.0.
+std::string numeric_tracking_id(std::string json_text, bool is_integer, double value);
+
 class SubmissionReader {
  public:
   // Scans the file; throws InputError (file, byte offset) for malformed structure, a missing "results"

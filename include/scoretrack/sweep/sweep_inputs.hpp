@@ -36,4 +36,10 @@ std::vector<io::Frame> frames_of(const eval::GroundTruth& gt);
 
 SweepInputs load_sweep_inputs(const SweepInputRequest& request);
 
+// The checks of loaded inputs before a sweep runs: detections of samples outside the split are an
+// InputError unless `ignore_extra_samples` (then a warning), as is a split without any detection;
+// frames without detections are a warning.
+void check_sweep_inputs(const SweepInputs& inputs, const SweepInputRequest& request,
+                        bool ignore_extra_samples);
+
 }  // namespace scoretrack::sweep

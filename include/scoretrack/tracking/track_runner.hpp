@@ -6,7 +6,11 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
+#include <optional>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scoretrack/io/frames.hpp"
@@ -36,24 +40,42 @@ struct TrackRunStats {
 // Receives each frame's written boxes (e.g. to write a file, or to feed an in-memory evaluation).
 using FrameSink = std::function<void(const io::Frame& frame, std::span<const TrackOutput> boxes)>;
 
-// The per-frame loop: resets at scene starts, computes the lag, steps the tracker (one per
-// split_by_class entry, their outputs concatenated and their ids kept apart), applies the per-sample box
-// limit (highest scores kept) and hands the boxes to the sink. Frames are pushed in order.
-class FrameLoop {
+// One step of a whole config: a tracker (make_tracker) per split_by_class entry (their outputs
+// concatenated, their ids kept apart) and the per-sample box limit (the highest scores kept, in output
+// order). The frame loop and the Python binding's incremental Tracker both step through it.
+class FrameTracker {
  public:
-  FrameLoop(const TrackerConfig& config, FrameSink sink);
-  void process(const io::Frame& frame, std::span<const Box> detections, bool found);
-  const TrackRunStats& stats() const { return stats_; }
+  explicit FrameTracker(const TrackerConfig& config);
+  // Start of a scene: every tracker forgets its tracklets (ids keep counting).
+  void reset();
+  // The boxes to write for this frame; valid until the next call.
+  std::span<const TrackOutput> step(std::span<const Box> detections, double lag);
+  std::uint64_t boxes_dropped_over_limit() const { return boxes_dropped_; }
+  std::size_t samples_over_limit() const { return samples_over_limit_; }
 
  private:
   std::vector<std::unique_ptr<Tracker>> trackers_;
   std::vector<TrackOutput> merged_;
-  FrameSink sink_;
   std::size_t limit_;
-  double last_timestamp_ = 0;
-  TrackRunStats stats_;
   std::vector<TrackOutput> limited_;
   std::vector<std::size_t> order_;
+  std::uint64_t boxes_dropped_ = 0;
+  std::size_t samples_over_limit_ = 0;
+};
+
+// The per-frame loop: resets at scene starts, computes the lag, steps the FrameTracker and hands the
+// boxes to the sink. Frames are pushed in order.
+class FrameLoop {
+ public:
+  FrameLoop(const TrackerConfig& config, FrameSink sink);
+  void process(const io::Frame& frame, std::span<const Box> detections, bool found);
+  TrackRunStats stats() const;
+
+ private:
+  FrameTracker tracker_;
+  FrameSink sink_;
+  double last_timestamp_ = 0;
+  TrackRunStats stats_;
   std::vector<bool> id_written_;
 };
 
@@ -61,6 +83,31 @@ class FrameLoop {
 TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::path& detections,
                          const std::vector<io::Frame>& frames, const std::filesystem::path& output,
                          const TrackRunOptions& options = {});
+
+// The same with the output going to `sink`; `meta_json` receives the output meta block (output_meta_json).
+TrackRunStats track_detections(const TrackerConfig& config, const std::filesystem::path& detections,
+                               const std::vector<io::Frame>& frames, const FrameSink& sink,
+                               const TrackRunOptions& options, std::string& meta_json);
+
+// Detections already in memory, per sample in submission order (each box checked as the reader checks
+// a file's boxes: io::check_detection_box); `source` names them in messages.
+struct DetectionSamples {
+  std::vector<std::pair<std::string, std::vector<Box>>> samples;
+  std::optional<std::string> meta_json;  // the raw JSON text of "meta", if any
+};
+
+// track_detections over in-memory detections: the same frame loop, checks and stats.
+TrackRunStats track_detection_samples(const TrackerConfig& config, const DetectionSamples& detections,
+                                      const std::string& source, const std::vector<io::Frame>& frames,
+                                      const FrameSink& sink, const TrackRunOptions& options,
+                                      std::string& meta_json);
+
+// The warnings of a finished run: frames without detections, skipped samples, boxes over the limit.
+void report_track_stats(const TrackRunStats& stats, const TrackerConfig& config, const std::string& source);
+
+// A meta flag that may be overridden (use_camera, use_lidar, use_radar, use_map, use_external); ConfigError
+// starting with `prefix` otherwise.
+void check_meta_key(const std::string& key, const std::string& prefix);
 
 // The meta block to write: the detections' meta (or CenterPoint's defaults), with overrides applied.
 std::string output_meta_json(const std::optional<std::string>& detection_meta,

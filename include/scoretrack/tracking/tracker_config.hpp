@@ -75,6 +75,8 @@ std::optional<TrackerConfig> preset(std::string_view name);
 // Overlays the keys present in `j` onto `base`; throws ConfigError naming `source` and the key.
 TrackerConfig apply_config_json(TrackerConfig base, const nlohmann::json& j, const std::string& source);
 TrackerConfig load_config_file(const std::string& path, TrackerConfig base = {});
+// A preset name ("cbmot-score") or the path of a config file, as --config takes it.
+TrackerConfig load_config(const std::string& name_or_path);
 nlohmann::json to_json(const TrackerConfig& config);
 
 // Sets one parameter from its textual form, as a grid or a flag gives it ("decay", "max_distance.car",

@@ -137,7 +137,7 @@ void KalmanTracker::emit() {
       b.velocity = {v.x(), v.y()};
     }
     if (!t.matched) b.rotation = quat_of_yaw(t.predicted_bev().yaw);
-    out_.push_back({b, t.id});
+    out_.push_back({b, t.id, t.life.age, t.life.active});
   }
 }
 

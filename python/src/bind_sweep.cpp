@@ -1,0 +1,131 @@
+// scoretrack.sweep and scoretrack.simulate.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "log_sink.hpp"
+#include "progress_log.hpp"
+#include "scoretrack/core/error.hpp"
+#include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/persist/ois_simulation.hpp"
+#include "scoretrack/sim/simulate.hpp"
+#include "scoretrack/sweep/parameter_grid.hpp"
+#include "scoretrack/sweep/sweep_inputs.hpp"
+#include "scoretrack/sweep/sweep_runner.hpp"
+
+namespace scoretrack::python {
+namespace {
+
+std::string path_arg(py::handle value, const char* name) {
+  const auto p = as_path(value);
+  if (!p) throw ConfigError(std::string(name) + " must be a path");
+  return *p;
+}
+
+py::list sweep(py::handle detections, py::handle dataroot, py::handle grid, const std::string& version,
+               const std::string& split, py::handle config, unsigned jobs, std::uint64_t max_configs,
+               py::handle eval_config_path, bool ignore_extra_samples) {
+  sync_log_level();
+  const tracking::TrackerConfig base = tracker_config(config);
+  if (!PyDict_Check(grid.ptr()))
+    throw ConfigError("grid must be a dict {name: \"start:stop:step\" | [values]}");
+  auto axes = sweep::axes_from_json(to_json(grid, "grid"), "grid");
+  const auto parameter_grid = sweep::make_grid(base, std::move(axes), max_configs);
+  sweep::SweepInputRequest request;
+  request.detections = path_arg(detections, "detections");
+  request.dataroot = path_arg(dataroot, "dataroot");
+  request.version = version;
+  request.split = split;
+  if (!eval_config_path.is_none()) request.eval_config = path_arg(eval_config_path, "eval_config");
+  std::vector<sweep::SweepRow> rows;
+  {
+    py::gil_scoped_release release;
+    const auto plan = sweep::plan_sweep(parameter_grid, sweep::Shard{}, {});
+    const auto inputs = sweep::load_sweep_inputs(request);
+    sweep::check_sweep_inputs(inputs, request, ignore_extra_samples);
+    ProgressLog progress("sweep configurations");
+    sweep::SweepRunOptions options;
+    options.jobs = jobs;
+    options.progress = [&](std::size_t done, std::size_t total) { progress.update(done, total); };
+    rows = sweep::run_configurations(inputs.data(), parameter_grid, plan.todo, options).rows;
+  }
+  py::list out;
+  for (const auto& row : rows) out.append(json_loads(sweep::to_jsonl_line(row)));
+  return out;
+}
+
+py::dict simulate(py::handle out_dir, long long scenes, long long seed, const std::string& version,
+                  const std::string& split, long long boxes_per_sample, const std::string& difficulty,
+                  long long samples_per_scene, bool ois) {
+  sync_log_level();
+  if (scenes <= 0) throw ConfigError("scenes must be positive");
+  if (samples_per_scene <= 0) throw ConfigError("samples_per_scene must be positive");
+  if (seed < 0) throw ConfigError("seed must not be negative");
+  if (boxes_per_sample < 0) throw ConfigError("boxes_per_sample must not be negative");
+  const auto d = sim::parse_difficulty(difficulty);
+  if (!d) throw ConfigError("difficulty must be easy, nuscenes or hard, got '" + difficulty + "'");
+  sim::SimulateOptions options;
+  options.out_dir = path_arg(out_dir, "out_dir");
+  options.scenes = static_cast<std::size_t>(scenes);
+  options.seed = static_cast<std::uint64_t>(seed);
+  options.version = version;
+  options.split = split;
+  options.boxes_per_sample = static_cast<std::size_t>(boxes_per_sample);
+  options.difficulty = *d;
+  options.samples_per_scene = static_cast<std::size_t>(samples_per_scene);
+  io::check_output_directory(options.out_dir, "out_dir");
+  py::dict summary;
+  if (ois) {
+    {
+      py::gil_scoped_release release;
+      std::filesystem::create_directories(options.out_dir);
+      persist::simulate_ois(options.out_dir, options.seed);
+    }
+    summary["out_dir"] = options.out_dir.string();
+    return summary;
+  }
+  sim::SimulateSummary s;
+  {
+    py::gil_scoped_release release;
+    s = sim::simulate(options);
+  }
+  summary["out_dir"] = options.out_dir.string();
+  summary["scenes"] = s.scenes;
+  summary["samples"] = s.samples;
+  summary["instances"] = s.instances;
+  summary["annotations"] = s.annotations;
+  summary["detections"] = s.detections;
+  summary["bytes_written"] = s.bytes_written;
+  return summary;
+}
+
+}  // namespace
+
+void bind_sweep(py::module_& m) {
+  m.def("sweep", &sweep, py::arg("detections"), py::arg("dataroot"), py::arg("grid"), py::kw_only(),
+        py::arg("version") = "v1.0-trainval", py::arg("split") = "val", py::arg("config") = py::none(),
+        py::arg("jobs") = 0u, py::arg("max_configs") = 10000u, py::arg("eval_config") = py::none(),
+        py::arg("ignore_extra_samples") = false,
+        R"doc(Track and evaluate every configuration of a grid, as `scoretrack sweep` does (in memory).
+
+detections: a detection file path; dataroot/version/split: the ground truth.
+grid: {parameter: "start:stop:step" | "a,b,c" | [values]}, the grid file's format (any `--set` name;
+    activation, deletion, detection stand for the *_threshold parameters).
+config: the base tracker config (the forms of scoretrack.track). jobs: configurations in parallel
+    (0 = hardware threads). max_configs: larger grids are refused. eval_config: an evaluation config file.
+
+Returns one dict per configuration in grid order, as the lines of results.jsonl: index, params,
+metrics (the 17 mean metrics, None where undefined), amota and mota per class, config.)doc");
+
+  m.def("simulate", &simulate, py::arg("out_dir"), py::kw_only(), py::arg("scenes") = 10, py::arg("seed") = 0,
+        py::arg("version") = "v1.0-trainval", py::arg("split") = "val", py::arg("boxes_per_sample") = 500,
+        py::arg("difficulty") = "nuscenes", py::arg("samples_per_scene") = 40, py::arg("ois") = false,
+        R"doc(Write a synthetic nuScenes database, detections and frames_meta.json, as `scoretrack simulate`.
+
+Same parameters and output as the command (byte-identical for a seed); ois=True writes the Object
+Integrity Score experiment instead. Returns a summary dict (scenes, samples, instances, annotations,
+detections, bytes_written).)doc");
+}
+
+}  // namespace scoretrack::python
