@@ -6,7 +6,7 @@
 #   SCORETRACK_BENCH_DATA=DIR  the val-scale set (default /tmp/scoretrack-bench-val; generated once with
 #                              `scoretrack simulate --scenes 150 --seed 1 --boxes-per-sample 500`)
 #   PYTHON=...                 interpreter (default /usr/bin/python3, Debian's)
-#   BUILD_DIR=...              Release build with the module (default build-bench-py/)
+#   BUILD_DIR=...              build tree with the module (default build-bench-py/, configured Release if new)
 set -euo pipefail
 source "$(dirname "$0")/bench_common.sh"
 runs=${1:-3}
@@ -14,9 +14,12 @@ PYTHON=${PYTHON:-/usr/bin/python3}
 "$root/scripts/install_deps.sh"
 build=${BUILD_DIR:-$root/build-bench-py}
 log=$(mktemp)
-if ! { cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSCORETRACK_BUILD_TESTS=OFF \
-  -DSCORETRACK_BUILD_BENCH=OFF -DSCORETRACK_PYTHON=ON "-DPython_EXECUTABLE=$PYTHON" &&
-  cmake --build "$build" -j"${JOBS:-$(nproc)}" --target scoretrack _scoretrack; } >"$log" 2>&1; then
+# A tree that is already configured (e.g. BUILD_DIR=build-py of scripts/test.sh) is only brought up to date.
+configure=(cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSCORETRACK_BUILD_TESTS=OFF
+  -DSCORETRACK_BUILD_BENCH=OFF -DSCORETRACK_PYTHON=ON "-DPython_EXECUTABLE=$PYTHON")
+[[ -f $build/CMakeCache.txt ]] && configure=(true)
+if ! { "${configure[@]}" && cmake --build "$build" -j"${JOBS:-$(nproc)}" --target scoretrack _scoretrack; } \
+  >"$log" 2>&1; then
   cat "$log" >&2
   exit 1
 fi

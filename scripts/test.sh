@@ -18,7 +18,7 @@ BUILD_DIR=$py_build BUILD_TYPE=RelWithDebInfo "$root/scripts/build.sh" -DSCORETR
   -DSCORETRACK_BUILD_TESTS=OFF -DSCORETRACK_BUILD_BENCH=OFF "-DPython_EXECUTABLE=$PYTHON" \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g0 -DNDEBUG"
 rm -rf "$py_build/site"
-(cd "$root" && SCORETRACK_CMAKE_BUILD_DIR=$py_build "$PYTHON" -m pip install --quiet --no-build-isolation \
+(cd "$root" && SCORETRACK_CMAKE_BUILD_DIR=$py_build "$PYTHON" -m pip install --quiet --root-user-action=ignore --no-build-isolation \
   --no-deps --target "$py_build/site" .)
 PYTHONPATH=$py_build/site SCORETRACK_BINARY=$py_build/scoretrack \
   "$PYTHON" -m pytest -q -p no:cacheprovider "$root/tests/python"

@@ -511,8 +511,7 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
           if (!v.is_number()) fail_box("\"tracking_id\" must be a string or a number");
           // Python's dicts equate 7 with 7.0 (and 0 with -0.0): integral values get one spelling.
           double d = 0;
-          const bool integer = v.is_int64() || v.is_uint64();
-          if (!integer) (void)v.get_double().get(d);
+          const bool integer = v.is_int64() || v.is_uint64() || v.get_double().get(d) != simdjson::SUCCESS;
           impl.non_string_ids.push_back(numeric_tracking_id(simdjson::minify(v), integer, d));
           box.tracking_id = impl.non_string_ids.back();
         }
