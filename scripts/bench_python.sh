@@ -40,23 +40,26 @@ sed -e '/^from nuscenes.eval.common.config import config_factory$/d' \
   "$root/tests/python/devkit_eval_script.py" >"$out/script.py"
 echo "results: $results ($(($(stat -c %s "$results") / 1000000)) MB), $(nproc) cores, load average: $(load_average)"
 cat "$results" "$data/v1.0-trainval"/*.json >/dev/null # warm the page cache
-cli_times=() py_times=()
+cli_times=() py_times=() cli_cpu=() py_cpu=()
 for ((i = 1; i <= runs; i++)); do
   /usr/bin/time -v "$bin" -q eval --results "$results" --dataroot "$data" --split val \
     --output-dir "$out/cli" >/dev/null 2>"$out/time.txt" || { cat "$out/time.txt"; exit 1; }
   cli_times+=("$(wall_seconds "$out/time.txt")")
-  printf "run %d  CLI     eval: %6.2f s wall, %5.0f MB peak RSS\n" "$i" "${cli_times[-1]}" \
-    "$(($(peak_rss_kb "$out/time.txt") / 1024))"
+  cli_cpu+=("$(cpu_seconds "$out/time.txt")")
+  printf "run %d  CLI     eval: %6.2f s wall, %6.2f s CPU, %5.0f MB peak RSS\n" "$i" "${cli_times[-1]}" \
+    "${cli_cpu[-1]}" "$(($(peak_rss_kb "$out/time.txt") / 1024))"
   PYTHONPATH=$build/python /usr/bin/time -v "$PYTHON" "$out/script.py" "$results" "$out/py" "$data" \
     >/dev/null 2>"$out/time.txt" || { cat "$out/time.txt"; exit 1; }
   py_times+=("$(wall_seconds "$out/time.txt")")
-  printf "run %d  drop-in eval: %6.2f s wall, %5.0f MB peak RSS\n" "$i" "${py_times[-1]}" \
-    "$(($(peak_rss_kb "$out/time.txt") / 1024))"
+  py_cpu+=("$(cpu_seconds "$out/time.txt")")
+  printf "run %d  drop-in eval: %6.2f s wall, %6.2f s CPU, %5.0f MB peak RSS\n" "$i" "${py_times[-1]}" \
+    "${py_cpu[-1]}" "$(($(peak_rss_kb "$out/time.txt") / 1024))"
 done
 # Same numbers from both (the run time aside).
 cmp <(grep -v '"eval_time"' "$out/cli/metrics_summary.json") <(grep -v '"eval_time"' "$out/py/metrics_summary.json")
 median() { printf "%s\n" "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-c=$(median "${cli_times[@]}")
-p=$(median "${py_times[@]}")
-awk -v c="$c" -v p="$p" -v n="$runs" \
-  'BEGIN { printf "median of %d: CLI %.2f s, drop-in %.2f s: the binding adds %+.1f %% (target < 10 %%); metrics_summary.json identical\n", n, c, p, 100 * (p - c) / c }'
+c=$(median "${cli_times[@]}") p=$(median "${py_times[@]}")
+cc=$(median "${cli_cpu[@]}") pc=$(median "${py_cpu[@]}")
+awk -v c="$c" -v p="$p" -v cc="$cc" -v pc="$pc" -v n="$runs" 'BEGIN {
+  printf "median of %d: CLI %.2f s wall / %.2f s CPU, drop-in %.2f s wall / %.2f s CPU: the binding adds %+.1f %% wall, %+.1f %% CPU (target < 10 %%); metrics_summary.json identical\n",
+    n, c, cc, p, pc, 100 * (p - c) / c, 100 * (pc - cc) / cc }'
