@@ -92,3 +92,22 @@ def test_this_build_reproduces_the_goldens(preset, cli, tmp_path):
     summary = scoretrack.evaluate(str(tracks), str(DATA))
     for key in ("amota", "amotp", "mota", "motp", "ids", "frag", "tp", "fp", "fn"):
         assert summary[key] == pytest.approx(golden[key], abs=1e-9), key
+
+
+@pytest.mark.parametrize("config", [
+    {"preset": "cbmot-score", "tracker": "kalman"},
+    {"preset": "centerpoint", "tracker": "kalman"},
+    {"preset": "cbmot-score", "per_class": {"car": {"decay": 0.1}, "pedestrian": {}}},
+])
+def test_step_equals_cli_track_for_other_trackers(config, detections, frames, cli, tmp_path):
+    """The Kalman tracker mode and per-class trackers step as the CLI tracks them."""
+    path = tmp_path / "config.json"
+    path.write_text(json.dumps(config))
+    out = tmp_path / "tracks.json"
+    cli("track", "--detections", DATA / "detections.json", "--frames", DATA / "frames_meta.json", "--config", path,
+        "--output", out)
+    with open(out) as f:
+        want = json.load(f)["results"]
+    got = pub_test_loop(scoretrack.Tracker(config), detections["results"], frames)
+    assert got == want
+    assert sum(map(len, want.values())) > 1000
