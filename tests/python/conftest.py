@@ -16,8 +16,13 @@ DATA = ROOT / "data_samples"
 
 
 def presets():
-    """Every preset with a regression golden (tests/e2e/golden/NAME.json)."""
+    """Every preset with a regression golden (tests/e2e/golden/NAME.json, configs/NAME.json)."""
     return sorted(p.stem for p in (ROOT / "tests" / "e2e" / "golden").glob("*.json"))
+
+
+def config_path(preset):
+    """The preset's config file (built-in names and file-only presets alike)."""
+    return str(ROOT / "configs" / f"{preset}.json")
 
 
 @pytest.fixture(scope="session")
@@ -49,7 +54,7 @@ def cli_tracks(cli, tmp_path_factory):
         if preset not in cache:
             path = out / f"{preset}.json"
             cli("track", "--detections", DATA / "detections.json", "--frames", DATA / "frames_meta.json",
-                "--config", preset, "--output", path)
+                "--config", config_path(preset), "--output", path)
             cache[preset] = path
         return cache[preset]
 

@@ -6,7 +6,7 @@ import json
 import pytest
 
 import scoretrack
-from conftest import DATA, presets
+from conftest import DATA, config_path, presets
 
 
 def pub_test_loop(tracker, predictions, frames):
@@ -42,7 +42,7 @@ def pub_test_loop(tracker, predictions, frames):
 @pytest.mark.parametrize("preset", presets())
 def test_step_equals_cli_track(preset, detections, frames, cli_tracks):
     predictions = copy.deepcopy(detections["results"])
-    got = pub_test_loop(scoretrack.Tracker(preset), predictions, frames)
+    got = pub_test_loop(scoretrack.Tracker(config_path(preset)), predictions, frames)
     with open(cli_tracks(preset)) as f:
         want = json.load(f)["results"]
     assert list(got) == list(want)
