@@ -6,8 +6,11 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/eval/evaluate.hpp"
 #include "scoretrack/eval/metrics_output.hpp"
 #include "scoretrack/eval/run_evaluation.hpp"
 #include "scoretrack/io/atomic_file.hpp"
@@ -82,7 +85,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_flag("--per-scene", args->per_scene,
                 "Also write metrics_per_scene.json (the metrics of each scene)");
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(integer_in<unsigned>(0))
       ->capture_default_str();
   cmd->callback([args] { run_eval(*args); });
 }

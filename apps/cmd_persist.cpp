@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/persist/label_consistency.hpp"
 #include "scoretrack/persist/map_output.hpp"
@@ -38,7 +39,7 @@ std::vector<double> parse_bins(const std::string& text) {
       edges.push_back(std::stod(item, &used));
       if (used != item.size()) throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      throw ConfigError("--bins: '" + item + "' is not a number");
+      throw ConfigError("--bins: '" + excerpt(item) + "' is not a number");
     }
   }
   return edges;

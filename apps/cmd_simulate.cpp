@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/io/atomic_file.hpp"
@@ -23,24 +24,25 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--out", options->out_dir,
                   "Output directory (DIR/<version>/*.json, DIR/detections.json, ...)")
       ->required();
-  // Unsigned options would take "-1" as 2^64 - 1: refuse negative numbers instead.
+  // Unsigned options would take "-1" as 2^64 - 1: the checks refuse negative numbers instead. The largest
+  // official split (train) has 700 scenes; the chosen split's own size is checked by simulate().
   cmd->add_option("--scenes", options->scenes, "Number of scenes (named from the split's list, in order)")
-      ->check(CLI::PositiveNumber)
+      ->check(integer_in<std::size_t>(1, 700))
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "Random seed; the same seed gives byte-identical files")
-      ->check(CLI::NonNegativeNumber)
+      ->check(integer_in<std::uint64_t>(0))
       ->capture_default_str();
   cmd->add_option("--version", options->version, "Database version directory")->capture_default_str();
   cmd->add_option("--split", options->split, "Official split whose scene names are used")
       ->capture_default_str();
   cmd->add_option("--boxes-per-sample", options->boxes_per_sample, "Maximum detections per sample")
-      ->check(CLI::NonNegativeNumber)
+      ->check(integer_in<std::size_t>(1))
       ->capture_default_str();
   cmd->add_option("--difficulty", *difficulty, "Model preset")
       ->check(CLI::IsMember({"easy", "nuscenes", "hard"}))
       ->capture_default_str();
   cmd->add_option("--samples-per-scene", options->samples_per_scene, "Key frames per scene")
-      ->check(CLI::PositiveNumber)
+      ->check(integer_in<std::size_t>(2))
       ->capture_default_str();
   cmd->add_flag("--ois", *ois,
                 "Instead: write the Object Integrity Score experiment (OUT/ois_frames.json, "

@@ -9,9 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/eval/eval_config.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/sweep/per_class_selection.hpp"
@@ -42,7 +44,9 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 eval::Metric metric_or_throw(const std::string& name) {
   const auto m = sweep::parse_metric(name);
-  if (!m) throw ConfigError("--metric: unknown metric '" + name + "' (amota, amotp, mota, recall, ids, ...)");
+  if (!m)
+    throw ConfigError("--metric: unknown metric '" + excerpt(name) +
+                      "' (amota, amotp, mota, recall, ids, ...)");
   return *m;
 }
 
@@ -222,14 +226,14 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--grid-file", args->grid_file,
                   "Grid JSON {name: \"a:b:s\" | [values]} (before --grid axes)");
   cmd->add_option("--jobs", args->jobs, "Configurations evaluated in parallel (0 = hardware threads)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_in<unsigned>(0));
   cmd->add_option("--metric", args->metric, "Ranking metric")->capture_default_str();
   cmd->add_flag("--per-class", args->per_class, "Choose parameters per class and evaluate their combination");
   cmd->add_flag("--ignore-extra-samples", args->ignore_extra,
                 "Skip detections of samples outside the split instead of refusing the file");
   cmd->add_option("--shard", args->shard, "I/N: run configurations I, I+N, I+2N, ...")->capture_default_str();
   cmd->add_option("--max-configs", args->max_configs, "Refuse larger grids")
-      ->check(CLI::PositiveNumber)
+      ->check(integer_in<std::uint64_t>(1))
       ->capture_default_str();
   cmd->add_option("--eval-config", args->eval_config, "Evaluation config JSON (default tracking_nips_2019)");
   cmd->add_option("--out", args->out,

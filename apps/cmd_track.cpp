@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "progress.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/frames.hpp"
 #include "scoretrack/io/splits.hpp"
@@ -41,7 +42,7 @@ std::vector<std::string> split_list(const std::string& s) {
 std::pair<std::string, std::string> key_value(const std::string& s, const char* flag) {
   const auto eq = s.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw ConfigError(std::string(flag) + " expects KEY=VALUE, got '" + s + "'");
+    throw ConfigError(std::string(flag) + " expects KEY=VALUE, got '" + excerpt(s) + "'");
   return {s.substr(0, eq), s.substr(eq + 1)};
 }
 
@@ -72,7 +73,8 @@ tracking::TrackerConfig effective_config(const TrackArgs& a) {
   for (const auto& kv : a.sets) {
     const auto [name, value] = key_value(kv, "--set");
     if (name == "preset") {
-      throw ConfigError("--set preset=" + value + " would discard the other settings; use --config " + value);
+      throw ConfigError("--set preset=" + excerpt(value) +
+                        " would discard the other settings; use --config " + excerpt(value));
     }
     tracking::set_parameter(c, name, value);
   }
@@ -112,7 +114,8 @@ void run_track(const TrackArgs& a) {
   for (const auto& kv : a.meta) {
     const auto [key, value] = key_value(kv, "--meta");
     tracking::check_meta_key(key, "--meta ");
-    if (value != "true" && value != "false") throw ConfigError("--meta " + key + " expects true or false");
+    if (value != "true" && value != "false")
+      throw ConfigError("--meta " + excerpt(key) + " expects true or false");
     options.meta_overrides[key] = value == "true";
   }
   Progress progress("tracking");

@@ -35,8 +35,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // --help and --version-info exit 0; every command-line mistake is "bad parameters" (2).
-    return app.exit(e) == 0 ? 0 : 2;
+    // --help and --version-info exit 0; every command-line mistake is "bad parameters" (2), on one line.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    spdlog::error("{} (see --help)", e.what());
+    return 2;
   } catch (const scoretrack::InputError& e) {
     spdlog::error("{}", e.what());
     return 3;

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 namespace scoretrack::eval {
 namespace {
@@ -81,7 +82,7 @@ constexpr std::array<std::string_view, 10> kKeys = {
     "min_recall",     "max_boxes_per_sample",  "metric_worst",    "num_thresholds"};
 
 [[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what) {
-  throw ConfigError(source + ": " + key + ": " + what);
+  throw ConfigError(source + ": " + excerpt(key) + ": " + what);
 }
 
 double number(const nlohmann::ordered_json& j, const std::string& source, const std::string& key) {
@@ -97,7 +98,7 @@ void check_class_keys(const nlohmann::ordered_json& j, const std::string& source
   std::set<std::string> seen;
   for (const auto& [name, value] : j.items()) {
     const auto c = parse_class(name);
-    if (!c || !is_tracking_class(*c)) fail(source, key, "'" + name + "' is not a tracking class");
+    if (!c || !is_tracking_class(*c)) fail(source, key, "'" + excerpt(name) + "' is not a tracking class");
     seen.insert(name);
   }
   if (seen.size() != kNumTrackingClasses) fail(source, key, "must have exactly the 7 tracking classes");
@@ -123,7 +124,7 @@ EvalConfig eval_config_from_json(const nlohmann::ordered_json& j, const std::str
     if (!n.is_string()) fail(source, "tracking_names", "entries must be strings");
     const auto c = parse_class(n.get<std::string>());
     if (!c || !is_tracking_class(*c))
-      fail(source, "tracking_names", "'" + n.get<std::string>() + "' is not a tracking class");
+      fail(source, "tracking_names", "'" + excerpt(n.get<std::string>()) + "' is not a tracking class");
     name_set.insert(n.get<std::string>());
   }
   if (name_set.size() != kNumTrackingClasses || names.size() != kNumTrackingClasses) {

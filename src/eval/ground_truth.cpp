@@ -1,6 +1,7 @@
 #include "scoretrack/eval/ground_truth.hpp"
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 namespace scoretrack::eval {
 
@@ -11,7 +12,8 @@ void GroundTruth::build_index() {
       const auto& token = scenes[s].samples[k].token;
       if (!index_.emplace(token, SampleRef{static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(k)})
                .second) {
-        throw InputError("sample.json", "sample " + token, "sample appears in more than one scene chain");
+        throw InputError("sample.json", "sample " + excerpt(token),
+                         "sample appears in more than one scene chain");
       }
     }
   }

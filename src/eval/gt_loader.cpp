@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/eval/ground_truth.hpp"
 #include "scoretrack/eval/table_stream.hpp"
 #include "scoretrack/io/splits.hpp"
@@ -98,7 +99,7 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     if (scenes[i]) continue;
     if (!req.scenes.empty())
-      throw InputError(table("scene").string(), "scene " + scene_names[i], "no such scene");
+      throw InputError(table("scene").string(), "scene " + excerpt(scene_names[i]), "no such scene");
     ++missing_scenes;
   }
   if (missing_scenes == scenes.size()) {
@@ -125,7 +126,8 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
     s.index = i;
     const std::string token(r.string("token"));
     if (!samples.emplace(token, std::move(s)).second)
-      throw InputError(table("sample").string(), "record " + std::to_string(i), "duplicate token " + token);
+      throw InputError(table("sample").string(), "record " + std::to_string(i),
+                       "duplicate token " + excerpt(token));
   });
 
   // Sample chains, first_sample_token along `next` to last_sample_token.
@@ -139,11 +141,12 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
     while (true) {
       const auto it = samples.find(cur);
       if (it == samples.end() || it->second.scene_token != sr.token) {
-        throw InputError(table("sample").string(), "scene " + sr.name,
-                         "sample chain broken at token '" + cur + "' before reaching last_sample_token");
+        throw InputError(
+            table("sample").string(), "scene " + excerpt(sr.name),
+            "sample chain broken at token '" + excerpt(cur) + "' before reaching last_sample_token");
       }
       if (scene.samples.size() > samples.size())
-        throw InputError(table("sample").string(), "scene " + sr.name, "sample chain loops");
+        throw InputError(table("sample").string(), "scene " + excerpt(sr.name), "sample chain loops");
       GtSample s;
       s.token = cur;
       s.timestamp = it->second.timestamp;
@@ -191,12 +194,12 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
     for (auto& s : scene.samples) {
       const auto it = pose_of_sample.find(s.token);
       if (it == pose_of_sample.end()) {
-        throw InputError(table("sample_data").string(), "sample " + s.token,
+        throw InputError(table("sample_data").string(), "sample " + excerpt(s.token),
                          "no LIDAR_TOP key frame for this sample");
       }
       if (!found_poses.count(it->second)) {
-        throw InputError(table("ego_pose").string(), "token " + it->second,
-                         "ego pose of sample " + s.token + " is missing");
+        throw InputError(table("ego_pose").string(), "token " + excerpt(it->second),
+                         "ego pose of sample " + excerpt(s.token) + " is missing");
       }
       s.ego_translation = poses.at(it->second);
     }
@@ -218,7 +221,7 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
     const std::string token(r.string("token"));
     const std::string cat(r.string("category_token"));
     const auto it = category_name.find(cat);
-    if (it == category_name.end()) r.fail("category_token", "unknown category " + cat);
+    if (it == category_name.end()) r.fail("category_token", "unknown category " + excerpt(cat));
     InstanceKind k;
     if (it->second == kRackCategory) {
       k.kind = Kind::rack;
@@ -237,7 +240,7 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
         if (!ref) return;
         const std::string instance(r.string("instance_token"));
         const auto it = instances.find(instance);
-        if (it == instances.end()) r.fail("instance_token", "unknown instance " + instance);
+        if (it == instances.end()) r.fail("instance_token", "unknown instance " + excerpt(instance));
         if (it->second.kind == Kind::ignored) return;
         GtSample& s = gt.scenes[ref->scene].samples[ref->sample];
         if (it->second.kind == Kind::rack) {

@@ -6,6 +6,7 @@
 #include <future>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/eval/metrics_output.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 
@@ -14,7 +15,7 @@ namespace scoretrack::eval {
 MotmetricsCompat parse_motmetrics_compat(std::string_view text, std::string_view flag) {
   if (text == "1.4" || text == "1.4.0") return MotmetricsCompat::v1_4;
   if (text == "1.1" || text == "1.1.3") return MotmetricsCompat::v1_1;
-  throw ConfigError(concat(flag, ": expected 1.4 or 1.1, got '", text, "'"));
+  throw ConfigError(concat(flag, ": expected 1.4 or 1.1, got '", excerpt(text), "'"));
 }
 
 PreparedEvaluation prepare_evaluation(const GtLoadRequest& request, const EvalConfig& cfg,

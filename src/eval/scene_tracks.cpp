@@ -7,6 +7,7 @@
 
 #include "parallel_for.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/eval/numpy_compat.hpp"
 
 namespace scoretrack::eval {
@@ -172,7 +173,7 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
     const GtSample& s = scene.samples[f];
     st.timestamps[f] = s.timestamp;
     if (f > 0 && !(s.timestamp > st.timestamps[f - 1])) {
-      throw InputError("sample.json", "sample " + s.token,
+      throw InputError("sample.json", "sample " + excerpt(s.token),
                        "timestamps do not increase along the scene's chain");
     }
     for (const GtBox& b : s.boxes) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/submission_reader.hpp"
 
 namespace scoretrack::eval {
@@ -16,7 +17,7 @@ bool all_finite(const std::array<double, N>& a) {
 }
 
 void check_box(const TrackBox& b, const std::string& source, const std::string& token, std::size_t index) {
-  const auto place = [&] { return "sample " + token + ", box " + std::to_string(index); };
+  const auto place = [&] { return "sample " + excerpt(token) + ", box " + std::to_string(index); };
   if (!is_tracking_class(b.name)) {
     throw InputError(source, place(),
                      "tracking_name '" + std::string(class_name(b.name)) + "' is not a tracking class");
@@ -35,11 +36,12 @@ void validate_tracking_results(const TrackingResults& results, const GroundTruth
   for (const auto& [token, boxes] : results.samples) {
     const bool in_split = gt.find(token).has_value();
     if (!in_split && !gt.custom_split) {
-      throw InputError(source, "sample " + token, "sample token is not in split '" + gt.split + "'");
+      throw InputError(source, "sample " + excerpt(token),
+                       "sample token is not in split '" + excerpt(gt.split) + "'");
     }
     if (!in_split) continue;  // custom splits: samples outside the split are not read
     if (boxes.size() > cfg.max_boxes_per_sample) {
-      throw InputError(source, "sample " + token,
+      throw InputError(source, "sample " + excerpt(token),
                        std::to_string(boxes.size()) + " boxes; at most " +
                            std::to_string(cfg.max_boxes_per_sample) + " per sample are allowed");
     }
@@ -49,9 +51,9 @@ void validate_tracking_results(const TrackingResults& results, const GroundTruth
   for (const auto& scene : gt.scenes) {
     for (const auto& s : scene.samples) {
       if (!results.samples.count(s.token)) {
-        throw InputError(
-            source, "sample " + s.token,
-            "sample of split '" + gt.split + "' (scene " + scene.name + ") is missing from the results");
+        throw InputError(source, "sample " + excerpt(s.token),
+                         "sample of split '" + excerpt(gt.split) + "' (scene " + excerpt(scene.name) +
+                             ") is missing from the results");
       }
     }
   }
@@ -64,6 +66,7 @@ TrackingResults read_tracking_submission(const std::filesystem::path& path) {
   // What the devkit accepts: it never looks at sizes or rotations, and allows a non-finite velocity.
   opts.rotation_norm_tolerance = -1;
   opts.reject_negative_sizes = false;
+  opts.reject_beyond_float32 = false;
   opts.allow_non_finite_velocity = true;
   io::SubmissionReader reader(path, opts);
   const std::string source = path.string();

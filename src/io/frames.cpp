@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/splits.hpp"
 
 namespace scoretrack::io {
@@ -17,7 +18,7 @@ void validate_frames(const std::vector<Frame>& frames, const std::string& source
   seen.reserve(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Frame& f = frames[i];
-    const std::string place = "frame " + std::to_string(i) + " (token " + f.token + ")";
+    const std::string place = "frame " + std::to_string(i) + " (token " + excerpt(f.token) + ")";
     if (!seen.insert(f.token).second) throw InputError(source, place, "duplicate sample token");
     if (i == 0 && !f.first)
       throw InputError(source, place, "the first frame must start a scene (\"first\": true)");
@@ -140,7 +141,7 @@ std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, con
     SampleRecord s;
     const std::string token = get_string_field(obj, "token", sample_table, i);
     if (obj["timestamp"].get_int64().get(s.timestamp)) {
-      throw InputError(sample_table, "record " + std::to_string(i) + " (token " + token + ")",
+      throw InputError(sample_table, "record " + std::to_string(i) + " (token " + excerpt(token) + ")",
                        "\"timestamp\" must be an integer");
     }
     s.scene_token = get_string_field(obj, "scene_token", sample_table, i);
@@ -154,7 +155,7 @@ std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, con
     const auto it = scenes.find(name);
     if (it == scenes.end()) {
       if (selection == SceneSelection::present_only) continue;
-      throw InputError((dir / "scene.json").string(), name, "scene not in the database");
+      throw InputError((dir / "scene.json").string(), excerpt(name), "scene not in the database");
     }
     std::string token = it->second.first_sample;
     std::string last;
@@ -163,23 +164,26 @@ std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, con
     while (!token.empty()) {
       const auto s = samples.find(token);
       if (s == samples.end())
-        throw InputError(sample_file, "sample " + token + " of " + name, "sample not in table");
+        throw InputError(sample_file, "sample " + excerpt(token) + " of " + excerpt(name),
+                         "sample not in table");
       if (s->second.scene_token != scene_token_by_name[name]) {
-        throw InputError(sample_file, "sample " + token, "belongs to another scene than " + name);
+        throw InputError(sample_file, "sample " + excerpt(token),
+                         "belongs to another scene than " + excerpt(name));
       }
       frames.push_back({token, static_cast<double>(s->second.timestamp) * 1e-6, first});
       first = false;
       last = token;
       token = s->second.next;
       if (++count > static_cast<std::int64_t>(samples.size())) {
-        throw InputError(sample_file, name, "cycle in the sample chain");
+        throw InputError(sample_file, excerpt(name), "cycle in the sample chain");
       }
     }
     if (last != it->second.last_sample) {
-      throw InputError(sample_file, name, "the sample chain does not end at last_sample_token");
+      throw InputError(sample_file, excerpt(name), "the sample chain does not end at last_sample_token");
     }
     if (it->second.nbr_samples >= 0 && it->second.nbr_samples != count) {
-      throw InputError((dir / "scene.json").string(), name, "nbr_samples does not match the sample chain");
+      throw InputError((dir / "scene.json").string(), excerpt(name),
+                       "nbr_samples does not match the sample chain");
     }
   }
   if (frames.empty())

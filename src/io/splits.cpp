@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 namespace scoretrack::io {
 namespace {
@@ -95,7 +96,7 @@ std::vector<std::string> resolve_split(std::string_view split, std::string_view 
   if (auto scenes = official_split_scenes(split)) {
     const auto suffix = *split_version_suffix(split);
     if (version.size() < suffix.size() || version.substr(version.size() - suffix.size()) != suffix) {
-      throw ConfigError("split '" + std::string(split) + "' requires a database version ending in '" +
+      throw ConfigError("split '" + excerpt(split) + "' requires a database version ending in '" +
                         std::string(suffix) + "', got '" + std::string(version) + "'");
     }
     return *scenes;
@@ -103,7 +104,7 @@ std::vector<std::string> resolve_split(std::string_view split, std::string_view 
   const std::filesystem::path path = std::filesystem::path(version_dir) / "splits.json";
   std::ifstream in(path);
   if (!in) {
-    throw ConfigError("unknown split '" + std::string(split) + "': not an official split and no " +
+    throw ConfigError("unknown split '" + excerpt(split) + "': not an official split and no " +
                       path.string() + " to define it");
   }
   nlohmann::json doc;
@@ -114,11 +115,11 @@ std::vector<std::string> resolve_split(std::string_view split, std::string_view 
   }
   const auto it = doc.find(std::string(split));
   if (it == doc.end() || !it->is_array()) {
-    throw InputError(path.string(), "", "no scene list named '" + std::string(split) + "'");
+    throw InputError(path.string(), "", "no scene list named '" + excerpt(split) + "'");
   }
   std::vector<std::string> scenes;
   for (const auto& name : *it) {
-    if (!name.is_string()) throw InputError(path.string(), std::string(split), "scene names must be strings");
+    if (!name.is_string()) throw InputError(path.string(), excerpt(split), "scene names must be strings");
     scenes.push_back(name.get<std::string>());
   }
   return scenes;

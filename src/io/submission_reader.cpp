@@ -7,6 +7,7 @@
 #include <simdjson.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <deque>
@@ -15,6 +16,7 @@
 #include <unordered_map>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/json_scan.hpp"
 
 namespace scoretrack::io {
@@ -277,11 +279,11 @@ void SubmissionReader::scan(const ScanVisitor* visitor) {
             scan.expect(':', "':' after a sample token");
             scan.skip_ws();
             if (scan.peek() != '[') {
-              scan.fail("sample " + token + ": expected an array of boxes");
+              scan.fail(concat("sample ", excerpt(token), ": expected an array of boxes"));
             }
             if (impl_->index.count(token)) {
               throw InputError(path_.string(), "byte " + std::to_string(key_offset),
-                               "duplicate sample token " + token);
+                               concat("duplicate sample token ", excerpt(token)));
             }
             const bool now = visitor && visitor->parse_now(token);
             if (now) scan.set_mark();
@@ -370,6 +372,12 @@ bool rewrite_non_finite_tokens(const char* data, std::size_t len, std::string& o
   return found;
 }
 
+std::string to_shortest(double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
 template <std::size_t N, typename Fail>
 void read_numbers(element v, std::array<double, N>& out, const char* field, const Fail& fail,
                   bool allow_non_finite = false) {
@@ -404,6 +412,16 @@ std::string check_box_values(SubmissionBox& box, const SubmissionReaderOptions& 
   if (options.kind == SubmissionKind::detection && !(box.score >= 0.0 && box.score <= 1.0)) {
     return "\"detection_score\" must be in [0, 1], is " + std::to_string(box.score);
   }
+  if (options.reject_beyond_float32) {
+    for (const auto& [values, field] : {std::pair{std::span<const double>(box.translation), "translation"},
+                                        std::pair{std::span<const double>(box.size), "size"},
+                                        std::pair{std::span<const double>(box.velocity), "velocity"}}) {
+      for (const double x : values) {
+        if (std::isinf(static_cast<float>(x)))
+          return concat("\"", field, "\" holds ", to_shortest(x), ", beyond the float32 range (3.4e38)");
+      }
+    }
+  }
   if (options.reject_negative_sizes) {
     for (double s : box.size) {
       if (s < 0) return "negative size";
@@ -414,9 +432,6 @@ std::string check_box_values(SubmissionBox& box, const SubmissionReaderOptions& 
     const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (!(std::abs(norm - 1.0) <= options.rotation_norm_tolerance)) {
       return "rotation quaternion has norm " + std::to_string(norm) + ", far from 1";
-    }
-    if (norm != 1.0) {
-      for (double& c : box.rotation) c /= norm;
     }
   }
   return {};
@@ -447,7 +462,8 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
   const bool tracking = options_.kind == SubmissionKind::tracking;
   std::size_t box_index = 0;
   auto fail_box = [&](const std::string& what) {
-    throw InputError(path_.string(), "sample " + sample.token + ", box " + std::to_string(box_index), what);
+    throw InputError(path_.string(),
+                     concat("sample ", excerpt(sample.token), ", box ", std::to_string(box_index)), what);
   };
 
   // The DOM of one sample (a few hundred kB at most); simdjson picks the best kernel at run time.
@@ -461,9 +477,10 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
     }
   }
   if (err) {
-    throw InputError(path_.string(),
-                     "sample " + sample.token + " (array at byte " + std::to_string(sample.offset) + ")",
-                     std::string("malformed JSON: ") + simdjson::error_message(err));
+    throw InputError(
+        path_.string(),
+        concat("sample ", excerpt(sample.token), " (array at byte ", std::to_string(sample.offset), ")"),
+        std::string("malformed JSON: ") + simdjson::error_message(err));
   }
   simdjson::dom::array arr;
   if (doc.get_array().get(arr)) fail_box("expected an array of boxes");
@@ -497,7 +514,7 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
         if (v.get_string().get(name)) fail_box(concat("\"", key, "\" must be a string"));
         const auto cls = parse_class(name);
         if (!cls || (tracking && !is_tracking_class(*cls)))
-          fail_box(concat("unknown class name \"", name, "\""));
+          fail_box(concat("unknown class name \"", excerpt(name), "\""));
         box.name = *cls;
         has_name = true;
       } else if (key == score_key) {

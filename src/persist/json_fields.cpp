@@ -1,4 +1,5 @@
 #include "json_fields.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 namespace scoretrack::persist::detail {
 
@@ -16,7 +17,7 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
 const nlohmann::json& FieldReader::field(const nlohmann::json& obj, const char* key) const {
   if (!obj.is_object()) fail("expected a JSON object");
   const auto it = obj.find(key);
-  if (it == obj.end()) fail(std::string("missing field '") + key + "'");
+  if (it == obj.end()) fail(std::string("missing field '") + excerpt(key) + "'");
   return *it;
 }
 

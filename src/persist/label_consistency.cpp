@@ -1,4 +1,5 @@
 #include "scoretrack/persist/label_consistency.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -28,7 +29,7 @@ GroundTruthSequence read_truth_sequence(const json& seq, const std::string& name
     g.label = o.string(o.field(objects[i], "label"), "label");
     g.position = o.vector3(o.field(objects[i], "position"), "position");
     if (g.id.empty() || g.label.empty()) o.fail("id and label must not be empty");
-    if (!index.emplace(g.id, i).second) o.fail("duplicate object id '" + g.id + "'");
+    if (!index.emplace(g.id, i).second) o.fail("duplicate object id '" + excerpt(g.id) + "'");
     out.objects.push_back(std::move(g));
   }
   const json& frames = at.array(at.field(seq, "frames"), "frames", 0);
@@ -42,8 +43,8 @@ GroundTruthSequence read_truth_sequence(const json& seq, const std::string& name
       const FieldReader va = fa.at("visible " + std::to_string(j));
       const std::string id = va.string(va.field(visible[j], "object"), "object");
       const auto it = index.find(id);
-      if (it == index.end()) va.fail("unknown object id '" + id + "'");
-      if (!seen.insert(it->second).second) va.fail("object '" + id + "' listed twice");
+      if (it == index.end()) va.fail("unknown object id '" + excerpt(id) + "'");
+      if (!seen.insert(it->second).second) va.fail("object '" + excerpt(id) + "' listed twice");
       const double distance = va.number(va.field(visible[j], "distance"), "distance");
       if (distance < 0.0) va.fail("distance: must be >= 0");
       v.push_back({it->second, distance});
@@ -57,7 +58,7 @@ GroundTruthSequence read_truth_sequence(const json& seq, const std::string& name
       const FieldReader da = fa.at("detection " + std::to_string(j));
       const std::string id = da.string(dets[j], "object");
       const auto it = index.find(id);
-      if (it == index.end()) da.fail("unknown object id '" + id + "'");
+      if (it == index.end()) da.fail("unknown object id '" + excerpt(id) + "'");
       frame.detection_of.push_back(static_cast<std::ptrdiff_t>(it->second));
     }
     out.frames.push_back(std::move(frame));
@@ -128,7 +129,7 @@ std::vector<GroundTruthSequence> parse_ois_ground_truth(const std::string& text,
   for (std::size_t s = 0; s < sequences.size(); ++s) {
     const FieldReader at = top.at("sequence " + std::to_string(s));
     const std::string name = at.string(at.field(sequences[s], "name"), "name");
-    if (!names.insert(name).second) at.fail("duplicate sequence name '" + name + "'");
+    if (!names.insert(name).second) at.fail("duplicate sequence name '" + excerpt(name) + "'");
     out.push_back(read_truth_sequence(sequences[s], name, top.at("sequence '" + name + "'")));
   }
   return out;
@@ -158,17 +159,18 @@ ConsistencyReport evaluate_label_consistency(const std::vector<OisSequence>& inp
   for (const auto& gt : truth) {
     bool found = false;
     for (const auto& seq : input) found |= seq.name == gt.name;
-    if (!found) throw InputError(truth_file, "sequence '" + gt.name + "'", "not in the input file");
+    if (!found) throw InputError(truth_file, "sequence '" + excerpt(gt.name) + "'", "not in the input file");
   }
   for (const auto& seq : input) {
     const GroundTruthSequence* gt = nullptr;
     for (const auto& g : truth)
       if (g.name == seq.name) gt = &g;
     if (!gt)
-      throw InputError(truth_file, "sequence '" + seq.name + "'", "no ground truth for this input sequence");
+      throw InputError(truth_file, "sequence '" + excerpt(seq.name) + "'",
+                       "no ground truth for this input sequence");
     if (gt->frames.size() != seq.frames.size())
       throw InputError(
-          truth_file, "sequence '" + seq.name + "'",
+          truth_file, "sequence '" + excerpt(seq.name) + "'",
           std::to_string(gt->frames.size()) + " frames, the input has " + std::to_string(seq.frames.size()));
     ConsistencyReport::PerSequence per{seq.name, std::vector<ConsistencyCounts>(edges.size() - 1), {}, {}};
     ObjectMap map(config);

@@ -6,13 +6,14 @@
 #include <sstream>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/json_writer.hpp"
 
 namespace scoretrack::persist {
 namespace {
 
 void require(bool ok, const std::string& where, const std::string& key, const std::string& what) {
-  if (!ok) throw ConfigError(where + "key '" + key + "': " + what);
+  if (!ok) throw ConfigError(where + "key '" + excerpt(key) + "': " + what);
 }
 
 double read_number(const nlohmann::json& value, const std::string& where, const std::string& key) {

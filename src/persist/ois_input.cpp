@@ -1,4 +1,5 @@
 #include "scoretrack/persist/ois_input.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 #include <fstream>
 #include <optional>
@@ -154,7 +155,7 @@ std::vector<OisSequence> parse_ois_input(const std::string& text, const std::str
     const json& sq = (*sequences)[s];
     const std::string name = at.string(at.field(sq, "name"), "name");
     if (name.empty()) at.fail("name: empty");
-    if (!names.insert(name).second) at.fail("name: duplicate sequence name '" + name + "'");
+    if (!names.insert(name).second) at.fail("name: duplicate sequence name '" + excerpt(name) + "'");
     out.push_back(read_sequence(at.field(sq, "frames"), name, top_camera, top.at("sequence '" + name + "'")));
   }
   return out;

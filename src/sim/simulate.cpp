@@ -10,6 +10,7 @@
 #include "detection_file_writer.hpp"
 #include "frames_meta_writer.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/splits.hpp"
 #include "scoretrack/sim/detector.hpp"
 #include "scoretrack/sim/tokens.hpp"
@@ -97,14 +98,14 @@ std::string describe(const SceneWorld& world) {
 void validate(const SimulateOptions& o, const std::vector<std::string>& names) {
   if (o.scenes == 0) throw ConfigError("simulate: --scenes must be at least 1");
   if (o.scenes > names.size()) {
-    throw ConfigError("simulate: split '" + o.split + "' has only " + std::to_string(names.size()) +
+    throw ConfigError("simulate: split '" + excerpt(o.split) + "' has only " + std::to_string(names.size()) +
                       " scenes, --scenes " + std::to_string(o.scenes) + " asked for");
   }
   if (o.samples_per_scene < 2) throw ConfigError("simulate: --samples-per-scene must be at least 2");
   if (o.boxes_per_sample == 0) throw ConfigError("simulate: --boxes-per-sample must be at least 1");
   const auto suffix = io::split_version_suffix(o.split);
   if (suffix && !o.version.ends_with(*suffix)) {
-    throw ConfigError("simulate: split '" + o.split + "' belongs to a version ending in '" +
+    throw ConfigError("simulate: split '" + excerpt(o.split) + "' belongs to a version ending in '" +
                       std::string(*suffix) + "', not '" + o.version + "'");
   }
 }
@@ -113,7 +114,7 @@ void validate(const SimulateOptions& o, const std::vector<std::string>& names) {
 
 SimulateSummary simulate(const SimulateOptions& o) {
   const auto names = io::official_split_scenes(o.split);
-  if (!names) throw ConfigError("simulate: '" + o.split + "' is not an official nuScenes split");
+  if (!names) throw ConfigError("simulate: '" + excerpt(o.split) + "' is not an official nuScenes split");
   validate(o, *names);
   const ModelParams params = model_params(o.difficulty);
   const TokenFactory tokens(o.seed);

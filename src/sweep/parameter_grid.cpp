@@ -9,6 +9,7 @@
 #include <set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 namespace scoretrack::sweep {
 namespace {
@@ -23,7 +24,7 @@ double parse_number(std::string_view text, const std::string& source, std::strin
   double v = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) {
-    throw ConfigError(concat(source, ": range ", what, " '", text, "' is not a number"));
+    throw ConfigError(concat(source, ": range ", what, " '", excerpt(text), "' is not a number"));
   }
   return v;
 }
@@ -38,7 +39,7 @@ std::vector<std::string> split_commas(std::string_view list, const std::string& 
   while (true) {
     const auto comma = list.find(',');
     const auto item = trim(list.substr(0, comma));
-    if (item.empty()) throw ConfigError(concat(source, ": ", name, ": empty value in list"));
+    if (item.empty()) throw ConfigError(concat(source, ": ", excerpt(name), ": empty value in list"));
     out.emplace_back(item);
     if (comma == std::string_view::npos) break;
     list.remove_prefix(comma + 1);
@@ -50,7 +51,7 @@ std::vector<std::string> split_commas(std::string_view list, const std::string& 
 std::vector<std::string> values_from_text(std::string_view text, const std::string& source,
                                           std::string_view name) {
   text = trim(text);
-  if (text.empty()) throw ConfigError(concat(source, ": ", name, ": no values"));
+  if (text.empty()) throw ConfigError(concat(source, ": ", excerpt(name), ": no values"));
   if (text.find(':') == std::string_view::npos) return split_commas(text, source, name);
   std::vector<std::string_view> parts;
   std::string_view rest = text;
@@ -61,7 +62,8 @@ std::vector<std::string> values_from_text(std::string_view text, const std::stri
     rest.remove_prefix(colon + 1);
   }
   if (parts.size() != 3) {
-    throw ConfigError(concat(source, ": ", name, ": a range is START:STOP:STEP, got '", text, "'"));
+    throw ConfigError(
+        concat(source, ": ", excerpt(name), ": a range is START:STOP:STEP, got '", excerpt(text), "'"));
   }
   return range_values(parts[0], parts[1], parts[2], concat(source, ": ", name));
 }
@@ -80,9 +82,11 @@ std::vector<std::string> range_values(std::string_view start_text, std::string_v
   const double start = parse_number(start_text, source, "start");
   const double stop = parse_number(stop_text, source, "stop");
   const double step = parse_number(step_text, source, "step");
-  if (!(step > 0)) throw ConfigError(concat(source, ": range step must be > 0, got '", step_text, "'"));
+  if (!(step > 0))
+    throw ConfigError(concat(source, ": range step must be > 0, got '", excerpt(step_text), "'"));
   if (stop < start) {
-    throw ConfigError(concat(source, ": empty range (stop ", stop_text, " < start ", start_text, ")"));
+    throw ConfigError(
+        concat(source, ": empty range (stop ", excerpt(stop_text), " < start ", excerpt(start_text), ")"));
   }
   // Tolerance relative to the step: 0:0.3:0.1 must include 0.3 although 3 * 0.1 > 0.3.
   const double steps = std::floor((stop - start) / step + 1e-9);
@@ -106,11 +110,12 @@ std::vector<std::string> range_values(std::string_view start_text, std::string_v
 GridAxis parse_axis(std::string_view spec, const std::string& source) {
   const auto eq = spec.find('=');
   if (eq == std::string_view::npos) {
-    throw ConfigError(
-        concat(source, ": expected NAME=VALUES (a range START:STOP:STEP or a list A,B,C), got '", spec, "'"));
+    throw ConfigError(concat(source,
+                             ": expected NAME=VALUES (a range START:STOP:STEP or a list A,B,C), got '",
+                             excerpt(spec), "'"));
   }
   const auto name = trim(spec.substr(0, eq));
-  if (name.empty()) throw ConfigError(concat(source, ": missing parameter name in '", spec, "'"));
+  if (name.empty()) throw ConfigError(concat(source, ": missing parameter name in '", excerpt(spec), "'"));
   GridAxis axis;
   axis.name = canonical_parameter(name);
   axis.values = values_from_text(spec.substr(eq + 1), source, name);
@@ -126,7 +131,7 @@ std::vector<GridAxis> axes_from_json(const nlohmann::ordered_json& j, const std:
     if (v.is_string()) {
       axis.values = values_from_text(v.get<std::string>(), source, key);
     } else if (v.is_array()) {
-      if (v.empty()) throw ConfigError(concat(source, ": \"", key, "\": no values"));
+      if (v.empty()) throw ConfigError(concat(source, ": \"", excerpt(key), "\": no values"));
       for (const auto& e : v) {
         if (e.is_string())
           axis.values.push_back(e.get<std::string>());
@@ -135,13 +140,14 @@ std::vector<GridAxis> axes_from_json(const nlohmann::ordered_json& j, const std:
         else if (e.is_number() || e.is_boolean())
           axis.values.push_back(e.dump());
         else
-          throw ConfigError(concat(source, ": \"", key, "\": values must be numbers, strings or null"));
+          throw ConfigError(
+              concat(source, ": \"", excerpt(key), "\": values must be numbers, strings or null"));
       }
     } else if (v.is_number()) {
       axis.values.push_back(v.dump());
     } else {
       throw ConfigError(
-          concat(source, ": \"", key, "\": expected a range string, a list string or an array"));
+          concat(source, ": \"", excerpt(key), "\": expected a range string, a list string or an array"));
     }
     axes.push_back(std::move(axis));
   }
@@ -164,7 +170,7 @@ ParameterGrid::ParameterGrid(tracking::TrackerConfig base, std::vector<GridAxis>
     : base_(std::move(base)), axes_(std::move(axes)) {
   size_ = 1;
   for (const auto& a : axes_) {
-    if (a.values.empty()) throw ConfigError("grid axis " + a.name + " has no values");
+    if (a.values.empty()) throw ConfigError("grid axis " + excerpt(a.name) + " has no values");
     if (size_ > std::numeric_limits<std::uint64_t>::max() / a.values.size()) {
       size_ = std::numeric_limits<std::uint64_t>::max();  // saturate: make_grid rejects it
       return;
@@ -201,17 +207,18 @@ tracking::TrackerConfig ParameterGrid::config(std::uint64_t index) const {
 ParameterGrid make_grid(tracking::TrackerConfig base, std::vector<GridAxis> axes, std::uint64_t max_configs) {
   std::set<std::string> seen;
   for (const auto& a : axes) {
-    if (!seen.insert(a.name).second) throw ConfigError("grid: parameter " + a.name + " is given twice");
-    if (a.values.empty()) throw ConfigError("grid: parameter " + a.name + " has no values");
+    if (!seen.insert(a.name).second)
+      throw ConfigError("grid: parameter " + excerpt(a.name) + " is given twice");
+    if (a.values.empty()) throw ConfigError("grid: parameter " + excerpt(a.name) + " has no values");
     std::set<std::string> distinct;
     for (const auto& v : a.values) {
       if (!distinct.insert(v).second)
-        throw ConfigError("grid: parameter " + a.name + " lists " + v + " twice");
+        throw ConfigError("grid: parameter " + excerpt(a.name) + " lists " + excerpt(v) + " twice");
       tracking::TrackerConfig probe = base;
       try {
         tracking::set_parameter(probe, a.name, v);
       } catch (const ConfigError& e) {
-        throw ConfigError(concat("grid: ", a.name, "=", v, ": ", e.what()));
+        throw ConfigError(concat("grid: ", excerpt(a.name), "=", excerpt(v), ": ", e.what()));
       }
     }
   }
@@ -225,7 +232,9 @@ ParameterGrid make_grid(tracking::TrackerConfig base, std::vector<GridAxis> axes
 
 Shard parse_shard(std::string_view text) {
   const auto slash = text.find('/');
-  auto bad = [&] { return ConfigError(concat("--shard expects I/N with 0 <= I < N, got '", text, "'")); };
+  auto bad = [&] {
+    return ConfigError(concat("--shard expects I/N with 0 <= I < N, got '", excerpt(text), "'"));
+  };
   if (slash == std::string_view::npos) throw bad();
   Shard s;
   const auto a = text.substr(0, slash), b = text.substr(slash + 1);

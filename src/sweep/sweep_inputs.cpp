@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 namespace scoretrack::sweep {
 
@@ -47,15 +48,16 @@ void check_sweep_inputs(const SweepInputs& inputs, const SweepInputRequest& requ
   }
   if (ds.extra_samples && !ignore_extra_samples) {
     throw InputError(detections, "results",
-                     std::to_string(ds.extra_samples) + " samples are not in split " + request.split +
-                         " (--ignore-extra-samples skips them)");
+                     std::to_string(ds.extra_samples) + " samples are not in split " +
+                         excerpt(request.split) + " (--ignore-extra-samples skips them)");
   }
   if (ds.extra_samples) {
     spdlog::warn("{} samples of {} are not in split {}; skipped", ds.extra_samples, detections,
                  request.split);
   }
   if (ds.boxes == 0) {
-    throw InputError(detections, "results", "no detections for any sample of split " + request.split);
+    throw InputError(detections, "results",
+                     "no detections for any sample of split " + excerpt(request.split));
   }
 }
 

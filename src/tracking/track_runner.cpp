@@ -13,6 +13,7 @@
 
 #include "scoretrack/core/bounded_queue.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/tracking_writer.hpp"
 
 namespace scoretrack::tracking {
@@ -108,7 +109,7 @@ void check_meta_key(const std::string& key, const std::string& prefix) {
   static constexpr std::string_view kMetaKeys[] = {"use_camera", "use_lidar", "use_radar", "use_map",
                                                    "use_external"};
   if (std::find(std::begin(kMetaKeys), std::end(kMetaKeys), key) == std::end(kMetaKeys)) {
-    throw ConfigError(prefix + key +
+    throw ConfigError(prefix + excerpt(key) +
                       ": not a nuScenes meta key (use_camera, use_lidar, use_radar, use_map, use_external)");
   }
 }
@@ -204,7 +205,7 @@ TrackRunStats track_detections(const TrackerConfig& config, const std::filesyste
   io::ScanVisitor visitor;
   visitor.parse_now = [&](std::string_view token) {
     if (!frame_tokens.count(token) && !options.ignore_extra_samples) {
-      throw InputError(detections.string(), "sample " + std::string(token),
+      throw InputError(detections.string(), "sample " + excerpt(token),
                        "not in the frame list (use --ignore-extra-samples to skip such samples)");
     }
     return next < frames.size() && frames[next].token == token;

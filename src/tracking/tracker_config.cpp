@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 namespace scoretrack::tracking {
 namespace {
@@ -16,12 +17,12 @@ constexpr std::array<double, kNumDetectionClasses> kCenterPointGates{3, 5.5, 4, 
 constexpr std::array<double, kNumDetectionClasses> kCbmotGates{2.5, 5.5, 3, 4, 1, 2, 4, 1, 1, 1};
 
 [[noreturn]] void bad(const std::string& source, std::string_view key, const std::string& what) {
-  throw ConfigError(source + ": \"" + std::string(key) + "\": " + what);
+  throw ConfigError(source + ": \"" + excerpt(key) + "\": " + what);
 }
 
 ObjectClass class_or_throw(std::string_view name, const std::string& source, std::string_view key) {
   const auto c = parse_class(name);
-  if (!c) bad(source, key, "unknown class \"" + std::string(name) + "\"");
+  if (!c) bad(source, key, "unknown class \"" + excerpt(name) + "\"");
   return *c;
 }
 
@@ -113,7 +114,7 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
   if (!j.is_object()) throw ConfigError(source + ": a tracker config must be a JSON object");
   if (const auto p = j.find("preset"); p != j.end()) {
     const auto base = preset(text(*p, source, "preset"));
-    if (!base) bad(source, "preset", "unknown preset \"" + p->get<std::string>() + "\"");
+    if (!base) bad(source, "preset", "unknown preset \"" + excerpt(p->get<std::string>()) + "\"");
     c = *base;
   }
   const nlohmann::json* per_class = nullptr;
@@ -360,7 +361,7 @@ void set_parameter(TrackerConfig& c, std::string_view name, std::string_view val
   } else {
     j[std::string(name)] = v;
   }
-  c = apply_config_json(c, j, "parameter " + std::string(name));
+  c = apply_config_json(c, j, "parameter " + excerpt(name));
 }
 
 void validate(const TrackerConfig& c) {

@@ -69,12 +69,39 @@ TEST(SubmissionReader, SamplesLargerThanTheScanBlockAreParsedInPlaceAndByOffset)
   EXPECT_EQ(r.read(*r.find("s1")).size(), 400u);
 }
 
-TEST(SubmissionReader, NormalisesSlightlyUnnormalisedRotations) {
+TEST(SubmissionReader, KeepsSlightlyUnnormalisedRotationsAsTheyAre) {
   TempDir dir;
   const auto path = dir.write("d.json", file_with(det(R"(, "rotation": [0.6, 0, 0, 0.8000001])")));
   SubmissionReader r(path);
   const auto q = r.read(r.samples()[0])[0].rotation;
-  EXPECT_NEAR(q[0] * q[0] + q[3] * q[3], 1.0, 1e-15);
+  EXPECT_EQ(q[0], 0.6);
+  EXPECT_EQ(q[3], 0.8000001);
+}
+
+TEST(SubmissionReader, RejectsNumbersBeyondFloat32WhereTrackersComputeInFloat32) {
+  for (const char* field : {R"("translation": [1e300, 0, 0])", R"("translation": [0, -4e38, 0])",
+                            R"("size": [1, 1e39, 1])", R"("velocity": [0, 1e300])"}) {
+    const auto msg = error_of(file_with(det() + ", " + det(std::string(", ") + field)));
+    EXPECT_NE(msg.find("sample s1, box 1"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("beyond the float32 range"), std::string::npos) << msg;
+  }
+  // The largest float itself is fine, and the eval (double arithmetic) may turn the check off.
+  EXPECT_EQ(error_of(file_with(det(R"(, "translation": [3.4028234e38, 0, 0])"))), "");
+  TempDir dir;
+  const auto path = dir.write("d.json", file_with(det(R"(, "translation": [1e300, 0, 0])")));
+  SubmissionReader r(path, {.reject_beyond_float32 = false});
+  EXPECT_EQ(r.read(r.samples()[0])[0].translation[0], 1e300);
+}
+
+TEST(SubmissionReader, QuotesOnlyAShortPrefixOfAHugeToken) {
+  const std::string token(10'000'000, 'a');
+  const auto msg = error_of(R"({"results": {")" + token + R"(": [)" + det("", "plane") + "]}}");
+  EXPECT_LT(msg.size(), 300u) << msg.substr(0, 300);
+  EXPECT_NE(msg.find("aaaa... (10000000 bytes), box 0"), std::string::npos) << msg;
+  const std::string name(5000, 'x');
+  const auto msg2 = error_of(file_with(det("", name)));
+  EXPECT_LT(msg2.size(), 300u);
+  EXPECT_NE(msg2.find("(5000 bytes)"), std::string::npos) << msg2;
 }
 
 TEST(SubmissionReader, ErrorsNameFileSampleAndBox) {

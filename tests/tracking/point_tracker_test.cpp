@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <optional>
+#include <ostream>
 #include <string>
 
 namespace scoretrack::tracking {
@@ -59,6 +60,12 @@ struct Row {
   std::vector<std::optional<double>> scores;  // per frame; nullopt = deleted
   std::vector<bool> written;
 };
+
+// Failure output and test listings show the row, not its bytes.
+void PrintTo(const Row& r, std::ostream* os) {
+  *os << (r.update ? score_update_name(*r.update) : "count") << " scores";
+  for (const auto& s : r.scores) *os << ' ' << (s ? std::to_string(*s) : "-");
+}
 
 // tracker.md section 3.7, checked there against CBMOT's tracker.py: one car detected with scores
 // 0.6, 0.5, -, 0.3, - ... and a far-away barrier that keeps every frame non-empty.

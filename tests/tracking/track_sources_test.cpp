@@ -109,7 +109,10 @@ TEST(TrackSources, BoxValueChecksAreSharedWithTheReader) {
   b.score = 0.5;
   b.rotation = {1.005, 0, 0, 0};
   EXPECT_EQ(io::check_box_values(b, options), "");
-  EXPECT_DOUBLE_EQ(b.rotation[0], 1.0);  // normalised
+  EXPECT_EQ(b.rotation[0], 1.005);  // kept as read: the references write it back unchanged
+  b.translation = {1e300, 0, 0};
+  EXPECT_NE(io::check_box_values(b, options).find("beyond the float32 range"), std::string::npos);
+  b.translation = {0, 0, 0};
   b.score = 1.5;
   EXPECT_NE(io::check_box_values(b, options).find("[0, 1]"), std::string::npos);
   b.score = 0.5;

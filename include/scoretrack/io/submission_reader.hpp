@@ -35,10 +35,14 @@ struct SampleSlice {
 
 struct SubmissionReaderOptions {
   SubmissionKind kind = SubmissionKind::detection;
-  // Quaternions whose norm differs from 1 by more than this are an error; smaller deviations (CenterPoint
-  // writes slightly unnormalised ones) are normalised. A negative value disables check and normalisation.
+  // Quaternions whose norm differs from 1 by more than this are an error. Smaller deviations (CenterPoint
+  // writes norms off by up to ~1e-6) are kept as they are: no tracker computes with the rotation, and the
+  // references write it back unchanged. A negative value disables the check.
   double rotation_norm_tolerance = 1e-2;
   bool reject_negative_sizes = true;
+  // The trackers compute centres and motion in float32: a translation, size or velocity that is finite
+  // as a double but infinite as a float is an error (the eval computes in double and turns this off).
+  bool reject_beyond_float32 = true;
   // Python's json.dump writes NaN, Infinity and -Infinity. They are read (as JSON null) wherever a
   // non-finite number is accepted: in "velocity" when this is set (the devkit's rule), nowhere else.
   bool allow_non_finite_velocity = false;
@@ -53,8 +57,8 @@ struct ScanVisitor {
 };
 
 // The value checks applied to every box once its fields are read (shared with in-memory inputs): a
-// detection score in [0, 1], no negative size (if options say so), a rotation norm within the tolerance
-// (the rotation is then normalised). Returns the error message, or an empty string.
+// detection score in [0, 1], no value beyond float32 and no negative size (if options say so), a rotation
+// norm within the tolerance (the rotation is kept as it is). Returns the error message, or an empty string.
 std::string check_box_values(SubmissionBox& box, const SubmissionReaderOptions& options);
 
 // The key a tracking id given as a number is compared by (never equal to a string id): its JSON text,

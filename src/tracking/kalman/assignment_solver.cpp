@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 namespace scoretrack::tracking::kalman {
 namespace {
@@ -120,7 +121,7 @@ std::unique_ptr<AssignmentSolver> make_solver(std::string_view name) {
   for (const auto& [n, factory] : kSolvers) {
     if (n == name) return factory();
   }
-  throw ConfigError(concat("unknown assignment solver \"", name, "\""));
+  throw ConfigError(concat("unknown assignment solver \"", excerpt(name), "\""));
 }
 
 std::vector<std::string> solver_names() {

@@ -1,6 +1,7 @@
 #include "scoretrack/tracking/kalman/association_cost.hpp"
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 namespace scoretrack::tracking::kalman {
 namespace {
@@ -53,7 +54,7 @@ std::unique_ptr<AssociationCost> make_cost(std::string_view name) {
   for (const auto& [n, factory] : kCosts) {
     if (n == name) return factory();
   }
-  throw ConfigError(concat("unknown association cost \"", name, "\""));
+  throw ConfigError(concat("unknown association cost \"", excerpt(name), "\""));
 }
 
 std::vector<std::string> cost_names() {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/tracking/kalman/assignment_solver.hpp"
 #include "scoretrack/tracking/kalman/association_cost.hpp"
 
@@ -61,7 +62,7 @@ const FlagKey kFlagKeys[] = {
 };
 
 [[noreturn]] void bad(const std::string& source, const std::string& key, const std::string& what) {
-  throw ConfigError(source + ": \"kalman." + key + "\": " + what);
+  throw ConfigError(source + ": \"kalman." + excerpt(key) + "\": " + what);
 }
 
 double& number_ref(ClassParams& p, const NumberKey& k) {
@@ -100,7 +101,7 @@ void per_class(const nlohmann::json& v, const std::string& source, const std::st
   }
   for (const auto& [cls, value] : v.items()) {
     const auto c = parse_class(cls);
-    if (!c) bad(source, key, "unknown class \"" + cls + "\"");
+    if (!c) bad(source, key, "unknown class \"" + excerpt(cls) + "\"");
     set(class_index(*c), value, key + "." + cls);
   }
 }
@@ -187,7 +188,7 @@ void validate(const KalmanConfig& c) {
   auto fail = [](const std::string& what) { throw ConfigError("invalid tracker config: kalman." + what); };
   const auto solvers = solver_names();
   if (std::find(solvers.begin(), solvers.end(), c.solver) == solvers.end())
-    fail("solver: unknown \"" + c.solver + "\"");
+    fail("solver: unknown \"" + excerpt(c.solver) + "\"");
   for (std::size_t i = 0; i < kNumDetectionClasses; ++i) {
     const std::string cls(kClassNames[i]);
     for (const auto& k : kNumberKeys) {
@@ -197,7 +198,7 @@ void validate(const KalmanConfig& c) {
     for (const auto& k : kNameKeys) {
       const auto names = k.names();
       if (std::find(names.begin(), names.end(), c.classes[i].*(k.member)) == names.end())
-        fail(std::string(k.name) + "." + cls + ": unknown \"" + c.classes[i].*(k.member) + "\"");
+        fail(std::string(k.name) + "." + cls + ": unknown \"" + excerpt(c.classes[i].*(k.member)) + "\"");
     }
   }
 }

@@ -1,0 +1,33 @@
+#pragma once
+// Command-line value checks with our own one-line messages. CLI11's range validators print their bounds
+// as doubles ("[1 - 1.797e+308]") and accept fractions for integer options; these name the integer range.
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <limits>
+#include <string>
+#include <system_error>
+
+#include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
+
+namespace scoretrack::app {
+
+// An integer option from `lo` to `hi` (inclusive); without `hi`, any value the option's type holds.
+template <typename T>
+CLI::Validator integer_in(T lo, T hi = std::numeric_limits<T>::max()) {
+  const bool open = hi == std::numeric_limits<T>::max();
+  const std::string range = open ? "an integer >= " + std::to_string(lo)
+                                 : "an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        T v{};
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+        if (text.empty() || ec != std::errc() || ptr != end || v < lo || v > hi)
+          return "expected " + range + ", got '" + excerpt(text) + "'";
+        return {};
+      },
+      open ? "INT>=" + std::to_string(lo) : "INT in " + std::to_string(lo) + ".." + std::to_string(hi));
+}
+
+}  // namespace scoretrack::app
