@@ -21,6 +21,7 @@ namespace {
 struct EvalArgs {
   std::string results, dataroot, version = "v1.0-trainval", split = "val", output_dir, scenes, config;
   std::string compat = "1.4";
+  std::string distance_rounding = "openblas-avx2";
   bool per_scene = false;
   unsigned threads = 0;
 };
@@ -44,6 +45,13 @@ void run_eval(const EvalArgs& a) {
   eval::EvalOptions options;
   options.threads = a.threads;
   options.compat = eval::parse_motmetrics_compat(a.compat);
+  const auto rounding = eval::parse_distance_rounding(a.distance_rounding);
+  if (!rounding) {
+    throw ConfigError(
+        "--distance-rounding: expected openblas-avx2, openblas-avx512, reference-blas or exact, got '" +
+        excerpt(a.distance_rounding) + "'");
+  }
+  options.distance_rounding = *rounding;
   const eval::EvalConfig cfg =
       a.config.empty() ? eval::default_eval_config() : eval::load_eval_config(a.config);
   if (!std::filesystem::is_regular_file(a.results))
@@ -84,6 +92,10 @@ void add_eval_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--per-scene", args->per_scene,
                 "Also write metrics_per_scene.json (the metrics of each scene)");
+  cmd->add_option("--distance-rounding", args->distance_rounding,
+                  "Whose last bits of the devkit's centre distances to reproduce: openblas-avx2 (numpy's "
+                  "wheels and Debian's OpenBLAS on AVX2 CPUs), openblas-avx512, reference-blas or exact")
+      ->capture_default_str();
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
       ->check(integer_in<unsigned>(0))
       ->capture_default_str();

@@ -8,6 +8,7 @@ BUILD_DIR=${BUILD_DIR:-$root/build-test} BUILD_TYPE=RelWithDebInfo \
   "$root/scripts/build.sh" -DSCORETRACK_SANITIZE=ON -DSCORETRACK_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
 cd "${BUILD_DIR:-$root/build-test}"
 ctest --output-on-failure -j"$(nproc)" --timeout 600
+BUILD_DIR=${BUILD_DIR:-$root/build-test} "$root/scripts/test_distance_rounding.sh"
 
 # The Python package (python/): its own unsanitized build tree, since an unsanitized interpreter cannot
 # load an ASan-instrumented module without LD_PRELOAD. Installed with pip (as `pip install .` does, into

@@ -49,8 +49,8 @@ struct IdHistory {
 }  // namespace
 
 ClassEvaluation::ClassEvaluation(const std::vector<SceneTracks>& scenes, ObjectClass cls,
-                                 const EvalConfig& cfg, MotmetricsCompat compat)
-    : cfg_(&cfg), compat_(compat) {
+                                 const EvalConfig& cfg, MotmetricsCompat compat, DistanceRounding rounding)
+    : cfg_(&cfg), compat_(compat), rounding_(rounding) {
   scenes_.reserve(scenes.size());
   for (const auto& s : scenes) {
     Scene out;
@@ -93,6 +93,7 @@ ThresholdMetrics ClassEvaluation::run(std::optional<double> threshold, std::vect
   FrameEvents ev;
   std::vector<std::uint32_t> hids;
   std::vector<double> hx, hy, hp, hs, dist;
+  std::vector<ProductRounding> rounding;
   std::vector<IdHistory> hist;
   std::vector<std::uint32_t> match_ids;
   const double gate = cfg_->dist_th_tp;
@@ -118,10 +119,11 @@ ThresholdMetrics ClassEvaluation::run(std::optional<double> threshold, std::vect
       const std::size_t n = fr.gt_ids.size(), m = hids.size();
       if (n == 0 && m == 0) continue;
       dist.resize(n * m);
-      const ProductKernel kernel = product_kernel(n, m);
+      rounding.resize(m);
+      for (std::size_t j = 0; j < m; ++j) rounding[j] = product_rounding(rounding_, n, m, j);
       for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t j = 0; j < m; ++j) {
-          const double dd = center_distance(fr.gx[i], fr.gy[i], fr.gg[i], hx[j], hy[j], hp[j], kernel);
+          const double dd = center_distance(fr.gx[i], fr.gy[i], fr.gg[i], hx[j], hy[j], hp[j], rounding[j]);
           dist[i * m + j] = dd >= gate ? kNaN : dd;
         }
       }

@@ -33,7 +33,8 @@ EvalResult evaluate_tracks(const std::vector<SceneTracks>& scenes, const EvalCon
   std::vector<std::unique_ptr<ClassEvaluation>> classes(kNumTrackingClasses);
   // Stage 1 per class: track structures and the unthresholded run that fixes the thresholds.
   parallel_for(kNumTrackingClasses, threads, [&](std::size_t c) {
-    classes[c] = std::make_unique<ClassEvaluation>(scenes, static_cast<ObjectClass>(c), cfg, options.compat);
+    classes[c] = std::make_unique<ClassEvaluation>(scenes, static_cast<ObjectClass>(c), cfg, options.compat,
+                                                   options.distance_rounding);
     classes[c]->compute_thresholds();
   });
   // Stage 2: every (class, distinct threshold) run is independent.

@@ -1,5 +1,5 @@
 // Edges of the command line: range errors name the allowed range on one line, huge user strings are not
-// echoed whole, numbers beyond float32 are refused with the box's place.
+// echoed whole, numbers beyond float32 are refused with the box's place, --distance-rounding is checked.
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -61,13 +61,16 @@ INSTANTIATE_TEST_SUITE_P(
       return name + "_" + std::to_string(info.index);
     });
 
-TEST(EvalCommand, ThreadsOutOfRangeAreRefused) {
+TEST(EvalCommand, ThreadsOutOfRangeAndUnknownDistanceRoundingAreRefused) {
   TempDir dir;
   const std::string base = "eval --results x.json --dataroot " + dir.path().string() + " --output-dir " +
                            (dir.path() / "out").string();
-  const auto r = run(base + " --threads -2");
+  auto r = run(base + " --threads -2");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--threads: expected an integer >= 0, got '-2'"), std::string::npos) << r.output;
+  r = run(base + " --distance-rounding fast");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--distance-rounding: expected openblas-avx2"), std::string::npos) << r.output;
 }
 
 std::string detections_with(const std::string& token, const std::string& translation) {

@@ -20,7 +20,7 @@ double distance_of(const Case& c) {
   const auto [gx, gy] = c.gt[c.i];
   const auto [px, py] = c.pred[c.j];
   return center_distance(gx, gy, squared_norm(gx, gy), px, py, squared_norm(px, py),
-                         product_kernel(c.gt.size(), c.pred.size()));
+                         product_rounding(DistanceRounding::openblas_avx2, c.gt.size(), c.pred.size(), c.j));
 }
 
 TEST(CenterDistance, ReproducesNumpyOpenBlasBitForBitForEveryMatrixShape) {
@@ -61,9 +61,34 @@ TEST(CenterDistance, CoincidentCentresCanBeAFewMicrometresApartAsInTheDevkit) {
 TEST(CenterDistance, AgreesWithTheDirectFormulaAwayFromCancellation) {
   const double gx = 1200.5, gy = 830.25, px = 1201.75, py = 829.0;
   const double direct = std::hypot(gx - px, gy - py);
-  for (auto k : {ProductKernel::dot, ProductKernel::gemv, ProductKernel::gemm}) {
+  for (auto k :
+       {ProductRounding::plain, ProductRounding::x_exact, ProductRounding::y_exact, ProductRounding::hypot}) {
     EXPECT_NEAR(center_distance(gx, gy, squared_norm(gx, gy), px, py, squared_norm(px, py), k), direct, 1e-7);
   }
+}
+
+TEST(CenterDistance, EachRoundingModeRoundsTheProductAsItsBlasDoes) {
+  using enum DistanceRounding;
+  using R = ProductRounding;
+  EXPECT_EQ(product_rounding(openblas_avx2, 1, 1, 0), R::plain);
+  EXPECT_EQ(product_rounding(openblas_avx512, 1, 1, 0), R::y_exact);
+  for (auto mode : {openblas_avx2, openblas_avx512}) {
+    EXPECT_EQ(product_rounding(mode, 1, 5, 3), R::x_exact);
+    EXPECT_EQ(product_rounding(mode, 5, 1, 0), R::x_exact);
+    EXPECT_EQ(product_rounding(mode, 12, 196, 192), mode == openblas_avx2 ? R::y_exact : R::plain);
+  }
+  // The AVX-512 dgemm's plain columns: only past 192 predictions, from 12 GT rows, 4 wide.
+  EXPECT_EQ(product_rounding(openblas_avx512, 12, 196, 191), R::y_exact);
+  EXPECT_EQ(product_rounding(openblas_avx512, 12, 196, 195), R::plain);
+  EXPECT_EQ(product_rounding(openblas_avx512, 11, 196, 192), R::y_exact);
+  EXPECT_EQ(product_rounding(openblas_avx512, 12, 188, 184), R::y_exact);
+  EXPECT_EQ(product_rounding(openblas_avx512, 12, 503, 499), R::plain);
+  EXPECT_EQ(product_rounding(openblas_avx512, 12, 503, 500), R::y_exact);
+  EXPECT_EQ(product_rounding(reference_blas, 40, 40, 7), R::plain);
+  EXPECT_EQ(product_rounding(exact, 1, 1, 0), R::hypot);
+  for (auto mode : {openblas_avx2, openblas_avx512, reference_blas, exact})
+    EXPECT_EQ(parse_distance_rounding(distance_rounding_name(mode)), mode);
+  EXPECT_FALSE(parse_distance_rounding("openblas"));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "scoretrack/eval/center_distance.hpp"
 #include "scoretrack/eval/eval_config.hpp"
 #include "scoretrack/eval/mot_accumulator.hpp"
 #include "scoretrack/eval/scene_tracks.hpp"
@@ -29,7 +30,7 @@ using ThresholdMetrics = std::array<double, kNumMetrics>;
 class ClassEvaluation {
  public:
   ClassEvaluation(const std::vector<SceneTracks>& scenes, ObjectClass cls, const EvalConfig& cfg,
-                  MotmetricsCompat compat);
+                  MotmetricsCompat compat, DistanceRounding rounding = DistanceRounding::openblas_avx2);
 
   std::size_t gt_box_count() const { return gt_box_count_; }
   std::size_t gt_track_count() const { return gt_track_count_; }
@@ -63,6 +64,7 @@ class ClassEvaluation {
   std::vector<Scene> scenes_;
   const EvalConfig* cfg_;
   MotmetricsCompat compat_;
+  DistanceRounding rounding_;
   std::size_t gt_box_count_ = 0;
   std::size_t gt_track_count_ = 0;
   std::vector<double> thresholds_, recall_hypo_, tp_scores_;

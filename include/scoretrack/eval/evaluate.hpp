@@ -17,6 +17,8 @@ namespace scoretrack::eval {
 struct EvalOptions {
   unsigned threads = 0;  // 0 = std::thread::hardware_concurrency(); results do not depend on it
   MotmetricsCompat compat = MotmetricsCompat::v1_4;
+  // Whose rounding of scikit-learn's centre distance to reproduce (README, "Centre distances").
+  DistanceRounding distance_rounding = DistanceRounding::openblas_avx2;
 };
 
 struct EvalResult {
