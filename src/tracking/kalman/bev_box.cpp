@@ -12,14 +12,19 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
 
 }  // namespace
 
-double yaw_of(const Quat& rotation) {
-  // Boxes keep their quaternions as read (CenterPoint's are off unit length by up to ~1e-6, and the
-  // output passes them through); the heading formula below assumes a unit quaternion: normalise a copy.
+Quat unit_quaternion(const Quat& rotation) {
   Quat q = rotation;
   const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   if (norm != 1.0) {
     for (double& c : q) c /= norm;
   }
+  return q;
+}
+
+double yaw_of(const Quat& rotation) {
+  // Boxes keep their quaternions as read (CenterPoint's are off unit length by up to ~1e-6); the heading
+  // formula below assumes a unit quaternion, so it works on a normalised copy.
+  const Quat q = unit_quaternion(rotation);
   const double w = q[0], x = q[1], y = q[2], z = q[3];
   return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
 }

@@ -136,7 +136,9 @@ void KalmanTracker::emit() {
       b.translation[1] = p.y();
       b.velocity = {v.x(), v.y()};
     }
-    if (!t.matched) b.rotation = quat_of_yaw(t.predicted_bev().yaw);
+    // The Kalman mode (no reference to follow) writes unit quaternions: the predicted heading's, or the
+    // matched detection's normalised (the reference-tracker modes pass the detection's through).
+    b.rotation = t.matched ? unit_quaternion(b.rotation) : quat_of_yaw(t.predicted_bev().yaw);
     out_.push_back({b, t.id, t.life.age, t.life.active});
   }
 }

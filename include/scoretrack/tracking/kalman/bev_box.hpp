@@ -16,7 +16,9 @@ struct BevBox {
   double yaw = 0;  // heading, radians, counter-clockwise from +x
 };
 
-// Heading of a nuScenes rotation quaternion (w, x, y, z) about the vertical axis.
+// The quaternion divided by its norm (unchanged when the norm is exactly 1).
+Quat unit_quaternion(const Quat& rotation);
+// Heading of a nuScenes rotation quaternion (w, x, y, z) about the vertical axis (of its unit copy).
 double yaw_of(const Quat& q);
 // The quaternion of a rotation by `yaw` about the vertical axis.
 Quat quat_of_yaw(double yaw);
