@@ -29,7 +29,8 @@ std::string_view distance_rounding_name(DistanceRounding r) {
   return "?";
 }
 
-ProductRounding product_rounding(DistanceRounding mode, std::size_t n, std::size_t m, std::size_t j) {
+ProductRounding product_rounding(DistanceRounding mode, std::size_t n, std::size_t m, std::size_t i,
+                                 std::size_t j) {
   switch (mode) {
     case DistanceRounding::exact:
       return ProductRounding::hypot;
@@ -47,10 +48,11 @@ ProductRounding product_rounding(DistanceRounding mode, std::size_t n, std::size
       if (n == 1 && m == 1) return ProductRounding::y_exact;
       if (n == 1 || m == 1) return ProductRounding::x_exact;
       // Measured against numpy + OpenBLAS 0.3.21 (SkylakeX and Cooperlake kernels alike; numpy's
-      // row-major call makes the predictions OpenBLAS's M): with more than 192 predictions and at least
-      // 12 GT rows, the 4 columns after the last multiple of 8 (when m mod 8 >= 4) come out as two
-      // rounded products and an add. Which path of OpenBLAS's blocking does this was not traced.
-      if (m > 192 && n >= 12 && m % 8 >= 4) {
+      // row-major call makes the predictions OpenBLAS's M): with more than 192 predictions, the 4
+      // columns after the last multiple of 8 (when m mod 8 >= 4) come out as two rounded products and an
+      // add in the GT rows of whole blocks of 12 (i < 12 floor(n / 12)). Which path of OpenBLAS's
+      // blocking does this was not traced.
+      if (m > 192 && m % 8 >= 4 && i < n - n % 12) {
         const std::size_t tile = m - m % 8;
         if (j >= tile && j < tile + 4) return ProductRounding::plain;
       }

@@ -93,7 +93,6 @@ ThresholdMetrics ClassEvaluation::run(std::optional<double> threshold, std::vect
   FrameEvents ev;
   std::vector<std::uint32_t> hids;
   std::vector<double> hx, hy, hp, hs, dist;
-  std::vector<ProductRounding> rounding;
   std::vector<IdHistory> hist;
   std::vector<std::uint32_t> match_ids;
   const double gate = cfg_->dist_th_tp;
@@ -119,11 +118,10 @@ ThresholdMetrics ClassEvaluation::run(std::optional<double> threshold, std::vect
       const std::size_t n = fr.gt_ids.size(), m = hids.size();
       if (n == 0 && m == 0) continue;
       dist.resize(n * m);
-      rounding.resize(m);
-      for (std::size_t j = 0; j < m; ++j) rounding[j] = product_rounding(rounding_, n, m, j);
       for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t j = 0; j < m; ++j) {
-          const double dd = center_distance(fr.gx[i], fr.gy[i], fr.gg[i], hx[j], hy[j], hp[j], rounding[j]);
+          const double dd = center_distance(fr.gx[i], fr.gy[i], fr.gg[i], hx[j], hy[j], hp[j],
+                                            product_rounding(rounding_, n, m, i, j));
           dist[i * m + j] = dd >= gate ? kNaN : dd;
         }
       }

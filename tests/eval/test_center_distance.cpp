@@ -19,8 +19,9 @@ struct Case {
 double distance_of(const Case& c) {
   const auto [gx, gy] = c.gt[c.i];
   const auto [px, py] = c.pred[c.j];
-  return center_distance(gx, gy, squared_norm(gx, gy), px, py, squared_norm(px, py),
-                         product_rounding(DistanceRounding::openblas_avx2, c.gt.size(), c.pred.size(), c.j));
+  return center_distance(
+      gx, gy, squared_norm(gx, gy), px, py, squared_norm(px, py),
+      product_rounding(DistanceRounding::openblas_avx2, c.gt.size(), c.pred.size(), c.i, c.j));
 }
 
 TEST(CenterDistance, ReproducesNumpyOpenBlasBitForBitForEveryMatrixShape) {
@@ -70,22 +71,25 @@ TEST(CenterDistance, AgreesWithTheDirectFormulaAwayFromCancellation) {
 TEST(CenterDistance, EachRoundingModeRoundsTheProductAsItsBlasDoes) {
   using enum DistanceRounding;
   using R = ProductRounding;
-  EXPECT_EQ(product_rounding(openblas_avx2, 1, 1, 0), R::plain);
-  EXPECT_EQ(product_rounding(openblas_avx512, 1, 1, 0), R::y_exact);
+  EXPECT_EQ(product_rounding(openblas_avx2, 1, 1, 0, 0), R::plain);
+  EXPECT_EQ(product_rounding(openblas_avx512, 1, 1, 0, 0), R::y_exact);
   for (auto mode : {openblas_avx2, openblas_avx512}) {
-    EXPECT_EQ(product_rounding(mode, 1, 5, 3), R::x_exact);
-    EXPECT_EQ(product_rounding(mode, 5, 1, 0), R::x_exact);
-    EXPECT_EQ(product_rounding(mode, 12, 196, 192), mode == openblas_avx2 ? R::y_exact : R::plain);
+    EXPECT_EQ(product_rounding(mode, 1, 5, 0, 3), R::x_exact);
+    EXPECT_EQ(product_rounding(mode, 5, 1, 0, 0), R::x_exact);
+    EXPECT_EQ(product_rounding(mode, 12, 196, 0, 192), mode == openblas_avx2 ? R::y_exact : R::plain);
   }
-  // The AVX-512 dgemm's plain columns: only past 192 predictions, from 12 GT rows, 4 wide.
-  EXPECT_EQ(product_rounding(openblas_avx512, 12, 196, 191), R::y_exact);
-  EXPECT_EQ(product_rounding(openblas_avx512, 12, 196, 195), R::plain);
-  EXPECT_EQ(product_rounding(openblas_avx512, 11, 196, 192), R::y_exact);
-  EXPECT_EQ(product_rounding(openblas_avx512, 12, 188, 184), R::y_exact);
-  EXPECT_EQ(product_rounding(openblas_avx512, 12, 503, 499), R::plain);
-  EXPECT_EQ(product_rounding(openblas_avx512, 12, 503, 500), R::y_exact);
-  EXPECT_EQ(product_rounding(reference_blas, 40, 40, 7), R::plain);
-  EXPECT_EQ(product_rounding(exact, 1, 1, 0), R::hypot);
+  // The AVX-512 dgemm's plain columns: only past 192 predictions, from 12 GT rows, 4 wide...
+  EXPECT_EQ(product_rounding(openblas_avx512, 12, 196, 0, 191), R::y_exact);
+  EXPECT_EQ(product_rounding(openblas_avx512, 12, 196, 0, 195), R::plain);
+  EXPECT_EQ(product_rounding(openblas_avx512, 11, 196, 0, 192), R::y_exact);
+  EXPECT_EQ(product_rounding(openblas_avx512, 12, 188, 0, 184), R::y_exact);
+  EXPECT_EQ(product_rounding(openblas_avx512, 12, 503, 0, 499), R::plain);
+  EXPECT_EQ(product_rounding(openblas_avx512, 12, 503, 0, 500), R::y_exact);
+  // ...and only in the GT rows of whole blocks of 12.
+  EXPECT_EQ(product_rounding(openblas_avx512, 30, 500, 23, 496), R::plain);
+  EXPECT_EQ(product_rounding(openblas_avx512, 30, 500, 24, 496), R::y_exact);
+  EXPECT_EQ(product_rounding(reference_blas, 40, 40, 0, 7), R::plain);
+  EXPECT_EQ(product_rounding(exact, 1, 1, 0, 0), R::hypot);
   for (auto mode : {openblas_avx2, openblas_avx512, reference_blas, exact})
     EXPECT_EQ(parse_distance_rounding(distance_rounding_name(mode)), mode);
   EXPECT_FALSE(parse_distance_rounding("openblas"));

@@ -66,14 +66,16 @@ std::vector<Case> read_cases(const std::string& path, std::string& blas) {
 }
 
 // Entries of `cases` where `mode` differs from numpy's bits (numpy's hypot for `exact`).
-std::size_t mismatches(const std::vector<Case>& cases, DistanceRounding mode, std::size_t* total) {
+std::size_t mismatches(const std::vector<Case>& cases, DistanceRounding mode, bool against_hypot,
+                       std::size_t* total) {
   std::size_t bad = 0;
   for (const Case& c : cases) {
     for (std::size_t i = 0; i < c.n; ++i) {
       for (std::size_t j = 0; j < c.m; ++j) {
-        const double d = center_distance(c.gx[i], c.gy[i], squared_norm(c.gx[i], c.gy[i]), c.px[j], c.py[j],
-                                         squared_norm(c.px[j], c.py[j]), product_rounding(mode, c.n, c.m, j));
-        const auto& want = mode == DistanceRounding::exact ? c.hypot : c.distance;
+        const double d =
+            center_distance(c.gx[i], c.gy[i], squared_norm(c.gx[i], c.gy[i]), c.px[j], c.py[j],
+                            squared_norm(c.px[j], c.py[j]), product_rounding(mode, c.n, c.m, i, j));
+        const auto& want = against_hypot ? c.hypot : c.distance;
         bad += d == want[i * c.m + j] ? 0 : 1;
         ++*total;
       }
@@ -97,7 +99,9 @@ TEST(DistanceRoundingVsNumpy, EachModeEqualsNumpyOnItsBlasBitForBit) {
     const auto cases = read_cases(item.substr(eq + 1), blas);
     ASSERT_FALSE(cases.empty()) << item;
     std::size_t total = 0;
-    EXPECT_EQ(mismatches(cases, *mode, &total), 0u) << item << " (numpy on " << blas << ")";
+    const bool hypot = *mode == DistanceRounding::exact;
+    const std::size_t bad = mismatches(cases, *mode, hypot, &total);
+    EXPECT_EQ(bad, 0u) << item << " (numpy on " << blas << ")";
     // The data must tell the BLAS families apart, or the check above would prove nothing.
     std::ostringstream others;
     std::size_t fewest_other = SIZE_MAX;
@@ -105,12 +109,12 @@ TEST(DistanceRoundingVsNumpy, EachModeEqualsNumpyOnItsBlasBitForBit) {
                              DistanceRounding::reference_blas}) {
       if (other == *mode) continue;
       std::size_t n = 0;
-      const std::size_t bad = mismatches(cases, other, &n);
-      others << " " << distance_rounding_name(other) << " " << bad << "/" << n;
-      fewest_other = std::min(fewest_other, bad);
+      const std::size_t other_bad = mismatches(cases, other, hypot, &n);
+      others << " " << distance_rounding_name(other) << " " << other_bad << "/" << n;
+      fewest_other = std::min(fewest_other, other_bad);
     }
     EXPECT_GT(fewest_other, 0u) << item << ": some other mode agrees with numpy on every entry";
-    std::cout << "[ numpy on " << blas << " ] " << distance_rounding_name(*mode) << " 0/" << total
+    std::cout << "[ numpy on " << blas << " ] " << distance_rounding_name(*mode) << " " << bad << "/" << total
               << " differ; other modes:" << others.str() << "\n";
     ++files;
   }

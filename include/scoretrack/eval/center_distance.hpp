@@ -40,8 +40,9 @@ enum class ProductRounding {
 };
 
 // The rounding of entry (i, j) of the n x m product under `mode`. It depends on the shape (which BLAS
-// routine numpy calls) and, for OpenBLAS's AVX-512 dgemm, on the column (see center_distance.cpp).
-ProductRounding product_rounding(DistanceRounding mode, std::size_t n, std::size_t m, std::size_t j);
+// routine numpy calls) and, for OpenBLAS's AVX-512 dgemm, on the entry (see center_distance.cpp).
+ProductRounding product_rounding(DistanceRounding mode, std::size_t n, std::size_t m, std::size_t i,
+                                 std::size_t j);
 
 // gg = squared_norm(gx, gy), pp = squared_norm(px, py).
 inline double center_distance(double gx, double gy, double gg, double px, double py, double pp,
