@@ -25,6 +25,7 @@ namespace scoretrack::app {
 namespace {
 
 struct SweepArgs {
+  std::string fuse;
   std::string detections, dataroot, version = "v1.0-trainval", split = "val", config, grid_file,
                                     metric = "amota", shard = "0/1", out, eval_config;
   std::vector<std::string> grids;
@@ -102,7 +103,8 @@ void run_sweep(const SweepArgs& a) {
                                            .dataroot = a.dataroot,
                                            .version = a.version,
                                            .split = a.split,
-                                           .eval_config = a.eval_config};
+                                           .eval_config = a.eval_config,
+                                           .camera = a.fuse};
     inputs = sweep::load_sweep_inputs(request);
     data = inputs->data();
     const auto& ds = inputs->detections.stats();
@@ -214,6 +216,7 @@ void add_sweep_command(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("sweep", "Track and evaluate a grid of tracker configurations in one process");
   cmd->add_option("--detections", args->detections, "Detection submission JSON (loaded once)");
+  cmd->add_option("--fuse", args->fuse, "Camera tracklets for configs with a fusion stage (loaded once)");
   cmd->add_option("--dataroot", args->dataroot, "nuScenes root with the tables of the ground truth");
   cmd->add_option("--version", args->version, "Database version folder")->capture_default_str();
   cmd->add_option("--split", args->split, "Evaluation split (official or splits.json)")

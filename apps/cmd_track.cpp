@@ -7,9 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "fusion_options.hpp"
 #include "progress.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/fusion/fusion_runner.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/frames.hpp"
 #include "scoretrack/io/splits.hpp"
@@ -24,6 +26,8 @@ struct TrackArgs {
   std::string lifecycle, score_update, decay, max_age, min_hits, activation, deletion, detection, association,
       backprojection, classes, output_classes, max_boxes;
   bool sort_by_score = false, ignore_extra = false, dump_config = false;
+  std::string fuse;  // camera tracklets for the fusion stage
+  FusionFlags fusion;
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -78,8 +82,40 @@ tracking::TrackerConfig effective_config(const TrackArgs& a) {
     }
     tracking::set_parameter(c, name, value);
   }
+  a.fusion.apply(c);
+  if (!a.fuse.empty() && !c.fusion) c.fusion = fusion::FusionConfig{};  // main.py's defaults
   tracking::validate(c);
   return c;
+}
+
+void run_track_and_fuse(const TrackArgs& a, const tracking::TrackerConfig& config,
+                        const std::vector<io::Frame>& frames, const tracking::TrackRunOptions& track_options,
+                        std::chrono::steady_clock::time_point t0) {
+  fusion::FusionRunOptions options;
+  options.ignore_extra_samples = track_options.ignore_extra_samples;
+  options.meta_overrides = track_options.meta_overrides;
+  options.progress = track_options.progress;
+  const auto stats =
+      fusion::track_and_fuse_file(config, *config.fusion, a.detections, a.fuse, frames, a.output, options);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (stats.tracking.frames_without_detections) {
+    spdlog::warn("{} of {} frames have no detections in {}; tracked as empty frames",
+                 stats.tracking.frames_without_detections, stats.tracking.frames, a.detections);
+  }
+  if (stats.extra_samples + stats.second_extra_samples)
+    spdlog::warn("{} samples not in the frame list were skipped",
+                 stats.extra_samples + stats.second_extra_samples);
+  if (stats.fusion.boxes_dropped_over_limit) {
+    spdlog::warn("{} boxes dropped in {} samples over the limit of {} boxes per sample",
+                 stats.fusion.boxes_dropped_over_limit, stats.fusion.samples_over_limit,
+                 config.max_boxes_per_sample);
+  }
+  spdlog::info(
+      "tracked and fused {} frames in {} scenes ({}): {} detections and {} camera boxes in, {} boxes in {} "
+      "tracks out -> {} ({:.2f} s)",
+      stats.tracking.frames, stats.tracking.scenes, fusion::method_name(config.fusion->method),
+      stats.tracking.detections_read, stats.fusion.second_boxes_read, stats.fusion.boxes_written,
+      stats.fusion.tracks, a.output, seconds);
 }
 
 void run_track(const TrackArgs& a) {
@@ -120,6 +156,13 @@ void run_track(const TrackArgs& a) {
   }
   Progress progress("tracking");
   options.progress = [&](std::size_t done, std::size_t total) { progress.update(done, total); };
+  if (!a.fuse.empty()) {
+    run_track_and_fuse(a, config, frames, options, t0);
+    return;
+  }
+  if (config.fusion) {
+    throw ConfigError("the config has a \"fusion\" stage: give the camera tracklets with --fuse CAMERA.json");
+  }
   const auto stats = tracking::track_file(config, a.detections, frames, a.output, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -168,6 +211,8 @@ void add_track_command(CLI::App& app) {
   cmd->add_flag("--ignore-extra-samples", args->ignore_extra,
                 "Skip detections of samples not in the frame list");
   cmd->add_flag("--dump-config", args->dump_config, "Print the effective config as JSON");
+  cmd->add_option("--fuse", args->fuse, "Camera tracklets (a tracking submission) to fuse with the tracks");
+  args->fusion.add_to(cmd);
   cmd->callback([args] { run_track(*args); });
 }
 

@@ -10,5 +10,6 @@ void add_eval_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_persist_command(CLI::App& app);
+void add_fuse_command(CLI::App& app);
 
 }  // namespace scoretrack::app

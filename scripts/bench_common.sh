@@ -37,6 +37,19 @@ bench_data() {
   fi
 }
 
+# bench_camera_tracks: makes sure $data/camera_tracks.json exists (the simulated camera tracker for the
+# same world: the same simulate command with --camera-tracks, whose other files are byte-identical).
+bench_camera_tracks() {
+  if [[ ! -f $data/camera_tracks.json ]]; then
+    echo "generating val-scale camera tracks in $data ..."
+    local tmp
+    tmp=$(mktemp -d "$data/.camera.XXXXXX")
+    "$bin" -q simulate --out "$tmp" --scenes 150 --seed 1 --boxes-per-sample 500 --split val --camera-tracks
+    mv "$tmp/camera_tracks.json" "$data/camera_tracks.json"
+    rm -rf "$tmp"
+  fi
+}
+
 # Fields of a /usr/bin/time -v report.
 wall_seconds() {
   grep "Elapsed (wall clock)" "$1" | awk '{print $NF}' |

@@ -540,6 +540,18 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
           fail_box("\"num_pts\" must be a finite number");
         }
         box.num_pts = static_cast<int>(n);
+      } else if (options_.read_detection_fields && key == "attribute_name") {
+        std::string_view name;
+        if (v.get_string().get(name)) fail_box("\"attribute_name\" must be a string");
+        const auto a = parse_attribute(name);
+        if (!a) fail_box(concat("unknown attribute name \"", name, "\""));
+        box.attribute = *a;
+      } else if (options_.read_detection_fields && tracking && key == "detection_name") {
+        std::string_view name;
+        if (v.get_string().get(name)) fail_box("\"detection_name\" must be a string");
+        const auto cls = parse_class(name);
+        if (!cls) fail_box(concat("unknown class name \"", name, "\""));
+        box.detection_name = *cls;
       } else if (key == "sample_token") {
         std::string_view tok;
         if (v.get_string().get(tok)) fail_box("\"sample_token\" must be a string");
@@ -557,6 +569,7 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
                           : (tracking && !has_token)  ? "sample_token"
                                                       : nullptr;
     if (missing) fail_box(std::string("missing field \"") + missing + "\"");
+    box.has_score = has_score;
     if (const std::string error = check_box_values(box, options_); !error.empty()) fail_box(error);
     impl.boxes.push_back(box);
     ++box_index;

@@ -3,15 +3,18 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "camera_tracks_file_writer.hpp"
 #include "database_writer.hpp"
 #include "detection_file_writer.hpp"
 #include "frames_meta_writer.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/splits.hpp"
+#include "scoretrack/sim/camera_tracker.hpp"
 #include "scoretrack/sim/detector.hpp"
 #include "scoretrack/sim/tokens.hpp"
 #include "scoretrack/sim/world.hpp"
@@ -124,6 +127,9 @@ SimulateSummary simulate(const SimulateOptions& o) {
   DatabaseWriter db(o.out_dir, o.version, tokens);
   DetectionFileWriter detections(o.out_dir / "detections.json");
   FramesMetaWriter frames(o.out_dir / "frames_meta.json");
+  std::optional<CameraTracksFileWriter> camera;
+  const CameraTrackerParams camera_params;
+  if (o.camera_tracks) camera.emplace(o.out_dir / "camera_tracks.json");
 
   SimulateSummary summary;
   std::vector<LogInfo> logs;
@@ -155,10 +161,17 @@ SimulateSummary simulate(const SimulateOptions& o) {
     db.add_scene(info, log.token, log.logfile, world);
 
     DetectorModel detector(params.detector, world, scene_rng.fork(2));
+    std::optional<CameraTrackerModel> camera_tracker;
+    if (camera) camera_tracker.emplace(camera_params, world, scene_rng.fork(3));
     for (std::size_t k = 0; k < world.timestamps_us.size(); ++k) {
       const std::string sample = tokens.make(TokenKind::sample, s, k);
       const auto boxes = detector.detect(k, o.boxes_per_sample);
       detections.add_sample(sample, boxes);
+      if (camera) {
+        const auto tracked = camera_tracker->track(k);
+        camera->add_sample(sample, tracked);
+        summary.camera_boxes += tracked.size();
+      }
       frames.add(sample, world.timestamps_us[k], k == 0);
       summary.detections += boxes.size();
     }
@@ -169,9 +182,11 @@ SimulateSummary simulate(const SimulateOptions& o) {
   db.finish(logs);
   detections.finish();
   frames.finish();
+  if (camera) camera->finish();
   summary.instances = db.instances();
   summary.annotations = db.annotations();
-  summary.bytes_written = db.bytes_written() + detections.bytes_written() + frames.bytes_written();
+  summary.bytes_written = db.bytes_written() + detections.bytes_written() + frames.bytes_written() +
+                          (camera ? camera->bytes_written() : 0);
   return summary;
 }
 

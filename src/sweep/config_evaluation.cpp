@@ -5,8 +5,10 @@
 #include <chrono>
 #include <ctime>
 #include <numeric>
+#include <optional>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/fusion/fusion_runner.hpp"
 
 namespace scoretrack::sweep {
 namespace {
@@ -40,6 +42,7 @@ double thread_cpu_seconds() {
 
 eval::TrackingResults track_in_memory(const DetectionStore& detections, const tracking::TrackerConfig& config,
                                       tracking::TrackRunStats* stats, const std::string& id_prefix) {
+  if (config.fusion) throw ConfigError("sweep --per-class does not support configs with a fusion stage");
   eval::TrackingResults results;
   results.samples.reserve(detections.size());
   auto sink = [&](const io::Frame& frame, std::span<const tracking::TrackOutput> boxes) {
@@ -102,7 +105,24 @@ ConfigEvaluation evaluate_config(const SweepData& data, const tracking::TrackerC
     v.reserve(boxes.size());
     for (const auto& t : boxes) append_track_box(v, t, "");
   };
-  tracking::FrameLoop loop(config, sink);
+  // The tracker alone, or the tracker and the fusion stage (flushed at the end of every scene).
+  std::optional<tracking::FrameLoop> loop;
+  std::optional<fusion::TrackletSource> source;
+  std::optional<fusion::SceneFusion> stage;
+  if (config.fusion) {
+    if (!data.camera)
+      throw ConfigError("the config has a fusion stage: give the camera tracklets (sweep --fuse)");
+    source.emplace(config);
+    stage.emplace(
+        *config.fusion, static_cast<std::size_t>(config.max_boxes_per_sample), dets.frames(),
+        [&](std::size_t i, std::vector<fusion::SecondTracklet>& out) {
+          out = (*data.camera)[i];
+          for (auto& t : out) t.writable = config.output_classes.contains(t.written_class);
+        },
+        sink);
+  } else {
+    loop.emplace(config, sink);
+  }
   std::vector<Box> input;
   std::vector<eval::SceneTracks> scenes;
   scenes.reserve(scene_gts.size());
@@ -118,10 +138,15 @@ ConfigEvaluation evaluate_config(const SweepData& data, const tracking::TrackerC
         throw Error("evaluate_config: detection frames are not in the ground truth's sample order");
       }
       dets.expand(frame, input);
-      loop.process(dets.frames()[frame], input, dets.found(frame));
-      boxes += scene_results.samples[sample.token].size();
+      if (stage)
+        stage->add_frame(frame, source->step(dets.frames()[frame], input), input);
+      else
+        loop->process(dets.frames()[frame], input, dets.found(frame));
       ++frame;
     }
+    if (stage) stage->finish();
+    for (const auto& sample : scene_gt.scenes.front().samples)
+      boxes += scene_results.samples[sample.token].size();
     track_wall += seconds_since(t0);
     track_cpu += thread_cpu_seconds() - c0;
     total_boxes += boxes;
@@ -135,7 +160,15 @@ ConfigEvaluation evaluate_config(const SweepData& data, const tracking::TrackerC
   options.threads = eval_threads;
   out.result = eval::evaluate_tracks(scenes, data.eval_config, options);
   out.result.meta_json = data.meta_json;
-  out.stats = loop.stats();
+  if (loop) {
+    out.stats = loop->stats();
+  } else {
+    out.stats.frames = stage->stats().frames;
+    out.stats.boxes_written = stage->stats().boxes_written;
+    out.stats.tracks = stage->stats().tracks;
+    out.stats.boxes_dropped_over_limit = stage->stats().boxes_dropped_over_limit;
+    out.stats.samples_over_limit = stage->stats().samples_over_limit;
+  }
   out.track_seconds = track_wall;
   out.track_cpu_seconds = track_cpu;
   out.eval_seconds = seconds_since(start) - track_wall;

@@ -14,6 +14,7 @@ CompactBox compact(const Box& b) {
   for (std::size_t i = 0; i < 3; ++i) c.size[i] = static_cast<float>(b.size[i]);
   for (std::size_t i = 0; i < 4; ++i) c.rotation[i] = static_cast<float>(b.rotation[i]);
   c.name = b.name;
+  c.attribute = b.attribute;
   return c;
 }
 
@@ -40,8 +41,9 @@ DetectionStore::DetectionStore(const std::filesystem::path& path, std::vector<io
     dst.reserve(parsed.size());
     for (const auto& b : parsed) dst.push_back(compact(b));
   };
-  io::SubmissionReader reader(path, io::SubmissionReaderOptions{.kind = io::SubmissionKind::detection},
-                              visitor);
+  io::SubmissionReader reader(
+      path, io::SubmissionReaderOptions{.kind = io::SubmissionKind::detection, .read_detection_fields = true},
+      visitor);
 
   std::uint64_t total = 0;
   for (const auto& v : per_frame) total += v.size();
@@ -87,6 +89,7 @@ void DetectionStore::expand(std::size_t frame, std::vector<Box>& out) const {
     for (std::size_t k = 0; k < 3; ++k) b.size[k] = c.size[k];
     for (std::size_t k = 0; k < 4; ++k) b.rotation[k] = c.rotation[k];
     b.name = c.name;
+    b.attribute = c.attribute;
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/fusion/second_source_file.hpp"
 
 namespace scoretrack::sweep {
 
@@ -25,6 +26,7 @@ SweepData SweepInputs::data() const {
   d.gt = &gt;
   d.scene_gts = &scene_gts;
   d.eval_config = eval_config;
+  if (!camera.empty()) d.camera = &camera;
   return d;
 }
 
@@ -35,6 +37,11 @@ SweepInputs load_sweep_inputs(const SweepInputRequest& r) {
       eval::load_ground_truth({.dataroot = r.dataroot, .version = r.version, .split = r.split, .scenes = {}});
   in.scene_gts = split_by_scene(in.gt);
   in.detections = DetectionStore(r.detections, frames_of(in.gt));
+  if (!r.camera.empty()) {
+    fusion::SecondSourceFile camera(r.camera, in.detections.frames(), false, ClassSet::tracking());
+    in.camera.resize(in.detections.size());
+    for (std::size_t f = 0; f < in.camera.size(); ++f) camera.load(f, in.camera[f]);
+  }
   return in;
 }
 

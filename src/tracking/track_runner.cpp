@@ -288,4 +288,85 @@ TrackRunStats track_detection_samples(const TrackerConfig& config, const Detecti
   return stats;
 }
 
+// The reading half of track_detections for other frame consumers (the fusion pipeline).
+void read_frames_in_order(const std::filesystem::path& detections, const std::vector<io::Frame>& frames,
+                          const FrameReadOptions& options, const FrameConsumer& consume,
+                          FrameReadResult& result) {
+  std::unordered_set<std::string_view> frame_tokens;
+  frame_tokens.reserve(frames.size());
+  for (const auto& f : frames) frame_tokens.insert(f.token);
+
+  // Two stages on their own threads: this one reads and parses, `consumer` runs the frame loop. Bounded
+  // queues keep memory flat; frame buffers are recycled.
+  BoundedQueue<ParsedFrame> parsed_frames(32);
+  BoundedQueue<std::vector<Box>> free_buffers(40);
+  std::exception_ptr consumer_error;
+  std::thread consumer([&] {
+    try {
+      while (auto f = parsed_frames.pop()) {
+        consume(f->index, f->boxes, f->found);
+        free_buffers.push(std::move(f->boxes));
+      }
+    } catch (...) {
+      consumer_error = std::current_exception();
+      parsed_frames.abort();
+      free_buffers.abort();
+    }
+  });
+  struct JoinOnExit {  // if reading fails, stop the consumer thread before the error propagates
+    BoundedQueue<ParsedFrame>& queue;
+    std::thread& thread;
+    ~JoinOnExit() {
+      if (thread.joinable()) {
+        queue.abort();
+        thread.join();
+      }
+    }
+  } join_on_exit{parsed_frames, consumer};
+
+  std::size_t next = 0;
+  auto run_frame = [&](std::span<const io::SubmissionBox> parsed, bool found) {
+    std::vector<Box> boxes = free_buffers.try_pop().value_or(std::vector<Box>{});
+    boxes.assign(parsed.begin(), parsed.end());
+    if (!parsed_frames.push({next, found, std::move(boxes)})) throw TrackingStopped{};
+    ++next;
+    if (options.progress) options.progress(next, frames.size());
+  };
+
+  // Samples that come in frame order are consumed during the scan itself (one read of the file); the
+  // rest are read back by offset afterwards.
+  io::ScanVisitor visitor;
+  visitor.parse_now = [&](std::string_view token) {
+    if (!frame_tokens.count(token) && !options.ignore_extra_samples) {
+      throw InputError(detections.string(), "sample " + std::string(token),
+                       "not in the frame list (use --ignore-extra-samples to skip such samples)");
+    }
+    return next < frames.size() && frames[next].token == token;
+  };
+  visitor.on_parsed = [&](const io::SampleSlice&, std::span<const io::SubmissionBox> parsed) {
+    run_frame(parsed, true);
+  };
+
+  std::optional<io::SubmissionReader> reader;
+  std::size_t extra = 0;
+  try {
+    reader.emplace(detections, options.reader, visitor);
+    for (const auto& s : reader->samples()) extra += frame_tokens.count(s.token) ? 0 : 1;
+    for (; next < frames.size();) {
+      const auto* slice = reader->find(frames[next].token);
+      if (slice)
+        run_frame(reader->read(*slice), true);
+      else
+        run_frame({}, false);
+    }
+  } catch (const TrackingStopped&) {
+    // consumer_error is rethrown below
+  }
+  parsed_frames.close();
+  consumer.join();
+  if (consumer_error) std::rethrow_exception(consumer_error);
+  result.extra_samples = extra;
+  result.meta_json = reader->meta_json();
+}
+
 }  // namespace scoretrack::tracking

@@ -60,8 +60,8 @@ std::optional<double> threshold(const nlohmann::json& j, const std::string& sour
 }
 
 // Keys that hold for the whole output and so never differ per class.
-constexpr std::array<const char*, 3> kWholeOutputKeys = {"tracked_classes", "output_classes",
-                                                         "max_boxes_per_sample"};
+constexpr std::array<const char*, 4> kWholeOutputKeys = {"tracked_classes", "output_classes",
+                                                         "max_boxes_per_sample", "fusion"};
 
 bool is_whole_output_key(std::string_view key) {
   return std::find(kWholeOutputKeys.begin(), kWholeOutputKeys.end(), key) != kWholeOutputKeys.end();
@@ -84,6 +84,12 @@ std::optional<TrackerConfig> preset(std::string_view name) {
     c.lifecycle = Lifecycle::count;
     c.max_age = 3;
     c.min_hits = 1;
+    return c;
+  }
+  if (name == "cbmot-fusion") {
+    // CBMOT's Results.sh line 4: line 3's tracker, then the fusion with the camera tracklets (--star True).
+    c = *preset("cbmot-score");
+    c.fusion = fusion::cbmot_fusion_preset();
     return c;
   }
   if (name == "cbmot-count" || name == "cbmot-score") {
@@ -188,6 +194,11 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
       c.detection_threshold = threshold(v, source, key);
     } else if (key == "max_boxes_per_sample") {
       c.max_boxes_per_sample = integer(v, source, key);
+    } else if (key == "fusion") {
+      if (v.is_null())
+        c.fusion.reset();
+      else
+        c.fusion = fusion::apply_fusion_json(c.fusion.value_or(fusion::FusionConfig{}), v, source);
     } else {
       bad(source, key, "unknown parameter");
     }
@@ -298,6 +309,7 @@ nlohmann::json to_json(const TrackerConfig& c) {
     j["tracker"] = c.tracker == TrackerKind::kalman ? "kalman" : "point";
     j["kalman"] = kalman::to_json(c.kalman, c.tracked_classes);
   }
+  if (c.fusion) j["fusion"] = fusion::to_json(*c.fusion);
   if (!c.per_class.empty()) {
     nlohmann::json per_class = nlohmann::json::object();
     for (const auto& e : c.per_class) {
@@ -349,6 +361,11 @@ void set_parameter(TrackerConfig& c, std::string_view name, std::string_view val
       j["kalman"][std::string(rest)] = v;
     else
       j["kalman"][std::string(rest.substr(0, dot))][std::string(rest.substr(dot + 1))] = v;
+  } else if (name.starts_with("fusion.max_distance.") || name.starts_with("fusion.relink_max_distance.")) {
+    const auto dot = name.rfind('.');
+    j["fusion"][std::string(name.substr(7, dot - 7))][std::string(name.substr(dot + 1))] = v;
+  } else if (name.starts_with("fusion.")) {
+    j["fusion"][std::string(name.substr(7))] = v;
   } else if (name == "tracked_classes" || name == "output_classes") {
     auto a = nlohmann::json::array();
     std::string_view rest = value;
@@ -378,6 +395,7 @@ void validate(const TrackerConfig& c) {
     validate(e.config);
   }
   if (c.tracked_classes.empty()) fail("no tracked classes");
+  if (c.fusion && c.tracker == TrackerKind::kalman) fail("the fusion stage follows the point tracker only");
   for (std::size_t i = 0; i < kNumDetectionClasses; ++i) {
     if (!(c.max_distance[i] >= 0) || !std::isfinite(c.max_distance[i])) {
       fail("max_distance." + std::string(kClassNames[i]) + " must be a finite number >= 0");

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 
+#include "scoretrack/core/attributes.hpp"
 #include "scoretrack/core/classes.hpp"
 
 namespace scoretrack {
@@ -18,6 +19,7 @@ struct Box {
   Quat rotation{1.0, 0.0, 0.0, 0.0};
   Vec2 velocity{};
   ObjectClass name = ObjectClass::car;
+  BoxAttribute attribute = BoxAttribute::none;  // read only when asked for (the fusion stage)
   double score = 0.0;
 };
 

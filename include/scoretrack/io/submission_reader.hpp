@@ -25,6 +25,10 @@ struct SubmissionBox : Box {
   // The optional "num_pts" (tracking submissions); -1 when absent, as the devkit reads it. A box with 0
   // is removed by the evaluation's zero-point filter.
   int num_pts = -1;
+  // With SubmissionReaderOptions::read_detection_fields: the "detection_name" of a tracking submission
+  // (CenterTrack writes both names), nullopt when absent.
+  std::optional<ObjectClass> detection_name;
+  bool has_score = true;  // false when a tracking submission's box has no "tracking_score"
 };
 
 struct SampleSlice {
@@ -46,6 +50,9 @@ struct SubmissionReaderOptions {
   // Python's json.dump writes NaN, Infinity and -Infinity. They are read (as JSON null) wherever a
   // non-finite number is accepted: in "velocity" when this is set (the devkit's rule), nowhere else.
   bool allow_non_finite_velocity = false;
+  // Reads "attribute_name" into Box::attribute (an unknown name is an error, as in the devkit); and for
+  // tracking submissions also "detection_name". Off by default: the tracker needs neither.
+  bool read_detection_fields = false;
   std::size_t block_size = 1u << 20;  // small enough to stay in cache: fresh memory is costly to touch
 };
 

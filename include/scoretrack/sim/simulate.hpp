@@ -19,10 +19,13 @@ struct SimulateOptions {
   std::size_t boxes_per_sample = 500;
   Difficulty difficulty = Difficulty::nuscenes;
   std::size_t samples_per_scene = 40;
+  // Also write DIR/camera_tracks.json (a CenterTrack-like camera tracker, camera_tracker.hpp). Its random
+  // streams are forks of their own: the other files are the same with or without it.
+  bool camera_tracks = false;
 };
 
 struct SimulateSummary {
-  std::size_t scenes = 0, samples = 0, instances = 0, annotations = 0, detections = 0;
+  std::size_t scenes = 0, samples = 0, instances = 0, annotations = 0, detections = 0, camera_boxes = 0;
   std::uint64_t bytes_written = 0;
 };
 

@@ -1,4 +1,5 @@
 #pragma once
+#include "scoretrack/fusion/fusion_frame.hpp"
 // One sweep configuration end to end in memory: the tracker over the stored detections, its boxes
 // straight into an eval::TrackingResults, then the nuScenes evaluation. No files are touched.
 #include <map>
@@ -20,6 +21,8 @@ struct SweepData {
   const std::vector<eval::GroundTruth>* scene_gts = nullptr;
   eval::EvalConfig eval_config = eval::default_eval_config();
   std::string meta_json = "{}";
+  // The second source of a config's fusion stage (sweep --fuse), per frame in detections' order.
+  const std::vector<std::vector<fusion::SecondTracklet>>* camera = nullptr;
 };
 
 struct ConfigEvaluation {

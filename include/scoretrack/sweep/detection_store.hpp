@@ -20,6 +20,7 @@ struct CompactBox {
   std::array<float, 3> size{};
   std::array<float, 4> rotation{1.0f, 0.0f, 0.0f, 0.0f};
   ObjectClass name = ObjectClass::car;
+  BoxAttribute attribute = BoxAttribute::none;  // for the fusion stage's medians (no extra bytes)
 };
 
 struct DetectionStoreStats {

@@ -19,12 +19,14 @@ struct SweepInputRequest {
   std::string version = "v1.0-trainval";
   std::string split = "val";
   std::filesystem::path eval_config;  // empty = tracking_nips_2019
+  std::filesystem::path camera;       // second source for configs with a fusion stage (optional)
 };
 
 struct SweepInputs {
   eval::GroundTruth gt;
   std::vector<eval::GroundTruth> scene_gts;  // split_by_scene(gt)
   DetectionStore detections;
+  std::vector<std::vector<fusion::SecondTracklet>> camera;  // per frame, when requested
   eval::EvalConfig eval_config = eval::default_eval_config();
 
   // Non-owning view for evaluate_config; the inputs must outlive it.

@@ -79,6 +79,23 @@ class FrameLoop {
   std::vector<bool> id_written_;
 };
 
+// Reading a detection file in frame order on the calling thread while `consume` runs on a second one
+// (bounded queue, recycled buffers). A frame whose sample is absent is consumed with found = false;
+// samples outside the frame list are an error unless ignore_extra_samples.
+struct FrameReadOptions {
+  bool ignore_extra_samples = false;
+  std::function<void(std::size_t done, std::size_t total)> progress;
+  io::SubmissionReaderOptions reader;
+};
+struct FrameReadResult {
+  std::size_t extra_samples = 0;
+  std::optional<std::string> meta_json;
+};
+using FrameConsumer = std::function<void(std::size_t frame_index, std::span<const Box> boxes, bool found)>;
+void read_frames_in_order(const std::filesystem::path& detections, const std::vector<io::Frame>& frames,
+                          const FrameReadOptions& options, const FrameConsumer& consume,
+                          FrameReadResult& result);
+
 // The whole `track` command: reads DETECTIONS, writes OUTPUT atomically.
 TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::path& detections,
                          const std::vector<io::Frame>& frames, const std::filesystem::path& output,

@@ -12,6 +12,7 @@
 
 #include "scoretrack/core/classes.hpp"
 #include "scoretrack/tracking/kalman/kalman_config.hpp"
+#include "scoretrack/fusion/fusion_config.hpp"
 #include "scoretrack/tracking/score_update.hpp"
 
 namespace scoretrack::tracking {
@@ -51,6 +52,10 @@ struct TrackerConfig {
 
   int max_boxes_per_sample = 500;
 
+  // The late-fusion stage run after the tracker by `track --fuse CAMERA.json` (JSON: a "fusion" object;
+  // "fusion.decay1" etc. for --set and grids). Absent in the lidar-only presets.
+  std::optional<fusion::FusionConfig> fusion;
+
   // Classes tracked by a tracker of their own, as if each were the only tracked class, with its own
   // parameters (what `sweep --per-class` selects); the other classes share the parameters above. In JSON:
   // "per_class": {"car": {"decay": 0.1}, ...}, each entry the keys that differ from the shared ones.
@@ -69,7 +74,7 @@ TrackerConfig class_only(TrackerConfig config, ObjectClass cls);
 // would write nothing) followed by one per per_class entry, in the entries' order.
 std::vector<TrackerConfig> split_by_class(const TrackerConfig& config);
 
-// The presets shipped in configs/: "centerpoint", "cbmot-count", "cbmot-score".
+// The presets shipped in configs/: "centerpoint", "cbmot-count", "cbmot-score", "cbmot-fusion".
 std::optional<TrackerConfig> preset(std::string_view name);
 
 // Overlays the keys present in `j` onto `base`; throws ConfigError naming `source` and the key.
