@@ -58,7 +58,8 @@ tracking::TrackerConfig fuse_config(const FuseArgs& a) {
     if (eq == std::string::npos || eq == 0) throw ConfigError("--set expects KEY=VALUE, got '" + kv + "'");
     const std::string name = kv.substr(0, eq);
     if (!name.starts_with("fusion.") && name != "output_classes" && name != "max_boxes_per_sample")
-      throw ConfigError("fuse --set " + name + ": only fusion.*, output_classes and max_boxes_per_sample apply");
+      throw ConfigError("fuse --set " + name +
+                        ": only fusion.*, output_classes and max_boxes_per_sample apply");
     tracking::set_parameter(c, name, kv.substr(eq + 1));
   }
   a.fusion.apply(c);
@@ -89,7 +90,8 @@ void run_fuse(const FuseArgs& a) {
   } else if (!a.dataroot.empty()) {
     if (!a.scenes.empty() && !a.split.empty()) throw ConfigError("give either --split or --scenes, not both");
     if (!a.scenes.empty()) {
-      frames = io::frames_from_tables(a.dataroot, a.version, comma_list(a.scenes), io::SceneSelection::all_required);
+      frames = io::frames_from_tables(a.dataroot, a.version, comma_list(a.scenes),
+                                      io::SceneSelection::all_required);
     } else if (!a.split.empty()) {
       frames = io::frames_from_tables(a.dataroot, a.version,
                                       io::resolve_split(a.split, a.version, a.dataroot + "/" + a.version),
@@ -107,7 +109,8 @@ void run_fuse(const FuseArgs& a) {
   for (const auto& kv : a.meta) {
     const auto eq = kv.find('=');
     const std::string key = kv.substr(0, eq), value = eq == std::string::npos ? "" : kv.substr(eq + 1);
-    if (key != "use_camera" && key != "use_lidar" && key != "use_radar" && key != "use_map" && key != "use_external")
+    if (key != "use_camera" && key != "use_lidar" && key != "use_radar" && key != "use_map" &&
+        key != "use_external")
       throw ConfigError("--meta " + key + ": not a nuScenes meta key");
     if (value != "true" && value != "false") throw ConfigError("--meta " + key + " expects true or false");
     options.meta_overrides[key] = value == "true";
@@ -119,13 +122,15 @@ void run_fuse(const FuseArgs& a) {
   if (stats.first_missing_samples)
     spdlog::warn("{} samples of the frame list have no boxes in {}", stats.first_missing_samples, a.tracks);
   if (stats.extra_samples + stats.second_extra_samples)
-    spdlog::warn("{} samples not in the frame list were skipped", stats.extra_samples + stats.second_extra_samples);
+    spdlog::warn("{} samples not in the frame list were skipped",
+                 stats.extra_samples + stats.second_extra_samples);
   if (stats.fusion.boxes_dropped_over_limit)
     spdlog::warn("{} boxes dropped in {} samples over the limit of {} boxes per sample",
-                 stats.fusion.boxes_dropped_over_limit, stats.fusion.samples_over_limit, config.max_boxes_per_sample);
+                 stats.fusion.boxes_dropped_over_limit, stats.fusion.samples_over_limit,
+                 config.max_boxes_per_sample);
   spdlog::info("fused {} frames ({}): {} boxes in {} tracks -> {} ({:.2f} s)", stats.fusion.frames,
-               fusion::method_name(config.fusion->method), stats.fusion.boxes_written, stats.fusion.tracks, a.output,
-               seconds);
+               fusion::method_name(config.fusion->method), stats.fusion.boxes_written, stats.fusion.tracks,
+               a.output, seconds);
 }
 
 }  // namespace

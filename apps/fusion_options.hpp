@@ -30,7 +30,8 @@ struct FusionFlags {
     cmd->add_option("--v-max", v_max, "Upper clip of the velocity gate factor");
     cmd->add_option("--v-weight", v_weight, "Exponent of speed / median speed in the gate factor");
     cmd->add_option("--fusion-max-distance", max_distance, "Fusion gate, CLASS=METRES (repeatable)");
-    cmd->add_option("--relink-max-distance", relink_max_distance, "Relinking gate, CLASS=METRES (repeatable)");
+    cmd->add_option("--relink-max-distance", relink_max_distance,
+                    "Relinking gate, CLASS=METRES (repeatable)");
   }
 
   bool any() const {
@@ -41,9 +42,11 @@ struct FusionFlags {
 
   void apply(tracking::TrackerConfig& c) const {
     const std::pair<const char*, const std::string*> flags[] = {
-        {"method", &method}, {"association", &association}, {"relink", &relink},
-        {"relink_association", &relink_association}, {"decay1", &decay1}, {"decay2", &decay2},
-        {"star", &star}, {"deletion_threshold", &deletion}, {"v_min", &v_min}, {"v_max", &v_max},
+        {"method", &method},    {"association", &association},
+        {"relink", &relink},    {"relink_association", &relink_association},
+        {"decay1", &decay1},    {"decay2", &decay2},
+        {"star", &star},        {"deletion_threshold", &deletion},
+        {"v_min", &v_min},      {"v_max", &v_max},
         {"v_weight", &v_weight}};
     for (const auto& [name, value] : flags) {
       if (!value->empty()) tracking::set_parameter(c, std::string("fusion.") + name, *value);

@@ -14,4 +14,4 @@ if [[ -z "$bin" ]]; then
   bin=$build_dir/scoretrack
 fi
 "$bin" simulate --out "$root/data_samples" --scenes 4 --seed 2028 --version v1.0-trainval --split val \
-  --samples-per-scene 40 --boxes-per-sample 50 --difficulty nuscenes
+  --samples-per-scene 40 --boxes-per-sample 50 --difficulty nuscenes --camera-tracks

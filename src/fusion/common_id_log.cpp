@@ -18,9 +18,13 @@ std::optional<IdLogEntry> CommonIdLog::find(Source s, std::int64_t id) const {
   return it->second;
 }
 
-void CommonIdLog::add(Source s, std::int64_t id, IdLogEntry entry) { logs_[static_cast<int>(s)].emplace(id, entry); }
+void CommonIdLog::add(Source s, std::int64_t id, IdLogEntry entry) {
+  logs_[static_cast<int>(s)].emplace(id, entry);
+}
 
-IdLogEntry CommonIdLog::fresh() { return {counter_++, frame_}; }
+IdLogEntry CommonIdLog::fresh() {
+  return {counter_++, frame_};
+}
 
 std::int64_t CommonIdLog::matched(std::int64_t first_id, std::int64_t second_id) {
   const auto known1 = find(Source::first, first_id);

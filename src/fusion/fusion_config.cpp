@@ -45,7 +45,9 @@ nlohmann::json gates_json(const std::array<double, kNumDetectionClasses>& g) {
   return j;
 }
 
-const char* matching_name(PairMatching m) { return m == PairMatching::greedy ? "greedy" : "hungarian"; }
+const char* matching_name(PairMatching m) {
+  return m == PairMatching::greedy ? "greedy" : "hungarian";
+}
 
 }  // namespace
 
@@ -142,7 +144,8 @@ void validate(const FusionConfig& c) {
   for (const double* x : {&c.decay1, &c.decay2, &c.deletion_threshold, &c.v_min, &c.v_max, &c.v_weight}) {
     if (!std::isfinite(*x)) fail("decays, thresholds and velocity factors must be finite numbers");
   }
-  if (c.decay1 < 0 || c.decay1 > 1 || c.decay2 < 0 || c.decay2 > 1) fail("decay1 and decay2 must be in [0, 1]");
+  if (c.decay1 < 0 || c.decay1 > 1 || c.decay2 < 0 || c.decay2 > 1)
+    fail("decay1 and decay2 must be in [0, 1]");
   if (!(c.v_min > 0) || !(c.v_max > 0)) fail("v_min and v_max must be > 0");
   for (std::size_t i = 0; i < kNumDetectionClasses; ++i) {
     if (!(c.max_distance[i] >= 0) || !std::isfinite(c.max_distance[i]) || !(c.relink_max_distance[i] >= 0) ||

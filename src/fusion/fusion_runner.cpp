@@ -65,9 +65,9 @@ std::vector<FirstTracklet> TrackletSource::step(const io::Frame& frame, std::spa
 }
 
 FusionRunStats track_and_fuse_file(const tracking::TrackerConfig& tracker, const FusionConfig& fusion,
-                                   const std::filesystem::path& detections, const std::filesystem::path& camera,
-                                   const std::vector<io::Frame>& frames, const std::filesystem::path& output,
-                                   const FusionRunOptions& options) {
+                                   const std::filesystem::path& detections,
+                                   const std::filesystem::path& camera, const std::vector<io::Frame>& frames,
+                                   const std::filesystem::path& output, const FusionRunOptions& options) {
   validate(fusion);
   std::optional<io::TrackingWriter> writer;
   writer.emplace(output);
@@ -75,13 +75,16 @@ FusionRunStats track_and_fuse_file(const tracking::TrackerConfig& tracker, const
   SceneFusion stage(
       fusion, static_cast<std::size_t>(tracker.max_boxes_per_sample), frames,
       [&](std::size_t index, std::vector<SecondTracklet>& out) { second.load(index, out); },
-      [&](const io::Frame& frame, std::span<const TrackedBox> boxes) { writer->write_sample(frame.token, boxes); });
+      [&](const io::Frame& frame, std::span<const TrackedBox> boxes) {
+        writer->write_sample(frame.token, boxes);
+      });
   TrackletSource source(tracker);
   FusionRunStats stats;
   tracking::FrameReadOptions read_options;
   read_options.ignore_extra_samples = options.ignore_extra_samples;
   read_options.progress = options.progress;
-  read_options.reader = io::SubmissionReaderOptions{.kind = io::SubmissionKind::detection, .read_detection_fields = true};
+  read_options.reader =
+      io::SubmissionReaderOptions{.kind = io::SubmissionKind::detection, .read_detection_fields = true};
   tracking::FrameReadResult read;
   tracking::read_frames_in_order(
       detections, frames, read_options,
@@ -112,7 +115,9 @@ FusionRunStats fuse_files(const FusionConfig& fusion, const std::filesystem::pat
   SceneFusion stage(
       fusion, options.max_boxes_per_sample, frames,
       [&](std::size_t index, std::vector<SecondTracklet>& out) { second.load(index, out); },
-      [&](const io::Frame& frame, std::span<const TrackedBox> boxes) { writer->write_sample(frame.token, boxes); });
+      [&](const io::Frame& frame, std::span<const TrackedBox> boxes) {
+        writer->write_sample(frame.token, boxes);
+      });
 
   io::SubmissionReader first(first_path, io::SubmissionReaderOptions{.kind = io::SubmissionKind::tracking,
                                                                      .read_detection_fields = true});

@@ -52,7 +52,8 @@ void PairMatcher::collect_allowed(const FusionFrame& f) {
       const double d = std::sqrt(dx * dx + dy * dy);  // eucl2D in float64
       if (d <= gate) out.push_back({*it, d});
     }
-    std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.second < b.second; });
+    std::sort(out.begin(), out.end(),
+              [](const Candidate& a, const Candidate& b) { return a.second < b.second; });
   }
 }
 
@@ -84,7 +85,8 @@ void PairMatcher::hungarian() {
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int a) {
     while (parent[static_cast<std::size_t>(a)] != a) {
-      parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
+      parent[static_cast<std::size_t>(a)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
       a = parent[static_cast<std::size_t>(a)];
     }
     return a;
@@ -97,9 +99,11 @@ void PairMatcher::hungarian() {
   }
   std::vector<std::vector<int>> rows(n + m), cols(n + m);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!allowed_[i].empty()) rows[static_cast<std::size_t>(find(static_cast<int>(i)))].push_back(static_cast<int>(i));
+    if (!allowed_[i].empty())
+      rows[static_cast<std::size_t>(find(static_cast<int>(i)))].push_back(static_cast<int>(i));
   }
-  for (std::size_t j = 0; j < m; ++j) cols[static_cast<std::size_t>(find(static_cast<int>(n + j)))].push_back(static_cast<int>(j));
+  for (std::size_t j = 0; j < m; ++j)
+    cols[static_cast<std::size_t>(find(static_cast<int>(n + j)))].push_back(static_cast<int>(j));
   std::vector<double> cost;
   for (std::size_t root = 0; root < n + m; ++root) {
     const auto& r = rows[root];
@@ -124,7 +128,8 @@ void PairMatcher::hungarian() {
     for (int a = 0; a < R; ++a) {
       const int b = row_to_col[static_cast<std::size_t>(a)];
       if (b >= 0 && cost[static_cast<std::size_t>(a) * C + static_cast<std::size_t>(b)] < forbidden)
-        first_to_second_[static_cast<std::size_t>(r[static_cast<std::size_t>(a)])] = c[static_cast<std::size_t>(b)];
+        first_to_second_[static_cast<std::size_t>(r[static_cast<std::size_t>(a)])] =
+            c[static_cast<std::size_t>(b)];
     }
   }
 }

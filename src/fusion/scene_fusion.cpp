@@ -60,8 +60,9 @@ void SceneFusion::emit(std::size_t frame_index, std::vector<FusedBox>& fused) {
     // Keep the highest scores, in their original order (stable on ties), as the tracker's own limit.
     order_.resize(written_.size());
     std::iota(order_.begin(), order_.end(), 0);
-    std::stable_sort(order_.begin(), order_.end(),
-                     [&](std::size_t a, std::size_t b) { return written_[a].box.score > written_[b].box.score; });
+    std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+      return written_[a].box.score > written_[b].box.score;
+    });
     order_.resize(limit_);
     std::sort(order_.begin(), order_.end());
     std::vector<TrackedBox> kept;
@@ -72,7 +73,8 @@ void SceneFusion::emit(std::size_t frame_index, std::vector<FusedBox>& fused) {
     written_.swap(kept);
   }
   for (const auto& b : written_) {
-    if (b.id >= id_written_.size()) id_written_.resize(std::max<std::size_t>(2 * id_written_.size(), b.id + 1));
+    if (b.id >= id_written_.size())
+      id_written_.resize(std::max<std::size_t>(2 * id_written_.size(), b.id + 1));
     if (!id_written_[b.id]) {
       id_written_[b.id] = true;
       ++stats_.tracks;

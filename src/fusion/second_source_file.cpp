@@ -34,7 +34,8 @@ void check_fusion_box(const io::SubmissionBox& box, const std::string& file, con
 
 SecondSourceFile::SecondSourceFile(const std::filesystem::path& path, const std::vector<io::Frame>& frames,
                                    bool ignore_extra_samples, ClassSet output_classes)
-    : reader_(path, io::SubmissionReaderOptions{.kind = io::SubmissionKind::tracking, .read_detection_fields = true}),
+    : reader_(path, io::SubmissionReaderOptions{.kind = io::SubmissionKind::tracking,
+                                                .read_detection_fields = true}),
       frames_(frames),
       output_classes_(output_classes) {
   std::unordered_set<std::string_view> tokens;

@@ -5,7 +5,9 @@
 
 namespace scoretrack::fusion {
 
-double speed_of(const Vec2& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1]); }
+double speed_of(const Vec2& v) {
+  return std::sqrt(v[0] * v[0] + v[1] * v[1]);
+}
 
 void SpeedMedians::clear() {
   for (auto& s : speeds_) s.clear();

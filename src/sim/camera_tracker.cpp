@@ -87,13 +87,15 @@ std::vector<CameraBox> CameraTrackerModel::track(std::size_t k) {
     if (draw >= (s.bad ? p * p_.burst_recall : p)) continue;
     const double z = pmath::logit(std::clamp(p, 0.02, 0.98));
     const double noise = s.rng.normal();
-    const double score = pmath::sigmoid(p_.score_bias + p_.score_slope * z + cp.score_offset + p_.score_sigma * noise);
+    const double score =
+        pmath::sigmoid(p_.score_bias + p_.score_slope * z + cp.score_offset + p_.score_sigma * noise);
     if (score < p_.score_threshold) continue;
 
     // Monocular geometry: the estimate lies on the viewing ray, at a depth off by a per-object bias plus
     // noise that grows with distance; the bearing is accurate (small lateral error).
     const double ux = dx / d, uy = dy / d;
-    const double depth = d * (1.0 + s.depth_bias + (p_.depth_sigma0 + p_.depth_sigma_per_m * d) * s.depth_noise);
+    const double depth =
+        d * (1.0 + s.depth_bias + (p_.depth_sigma0 + p_.depth_sigma_per_m * d) * s.depth_noise);
     const double lateral = (p_.lateral_sigma0 + p_.lateral_sigma_per_m * d) * s.lateral_noise;
     CameraBox b;
     b.translation = {cam[0] + ux * depth - uy * lateral, cam[1] + uy * depth + ux * lateral,
@@ -110,7 +112,8 @@ std::vector<CameraBox> CameraTrackerModel::track(std::size_t k) {
     b.score = score;
     // Ids: kept while tracked (except a switch), mostly new after a miss.
     const double id_draw = s.rng.uniform();
-    const bool new_id = s.id == 0 || (was_seen ? id_draw < p_.id_switch_probability : id_draw < p_.new_id_after_miss);
+    const bool new_id =
+        s.id == 0 || (was_seen ? id_draw < p_.id_switch_probability : id_draw < p_.new_id_after_miss);
     if (new_id) s.id = next_id_++;
     b.tracking_id = s.id;
     s.seen_last = true;
@@ -122,8 +125,10 @@ std::vector<CameraBox> CameraTrackerModel::track(std::size_t k) {
     const double r = p_.fp_range * std::sqrt(fr.uniform());
     const double a = fr.uniform(-pmath::kPi, pmath::kPi);
     const double u = fr.uniform();
-    const ObjectClass cls = u < 0.55 ? ObjectClass::car : u < 0.8 ? ObjectClass::pedestrian : u < 0.9 ? ObjectClass::truck
-                                                                                          : ObjectClass::bicycle;
+    const ObjectClass cls = u < 0.55  ? ObjectClass::car
+                            : u < 0.8 ? ObjectClass::pedestrian
+                            : u < 0.9 ? ObjectClass::truck
+                                      : ObjectClass::bicycle;
     const SizeModel m = category_size(typical(cls));
     CameraBox b;
     const double x = cam[0] + r * pmath::cos(a);

@@ -9,7 +9,8 @@ CameraTracksFileWriter::CameraTracksFileWriter(const std::filesystem::path& targ
   file_.json().raw("{\"results\": {");
 }
 
-void CameraTracksFileWriter::add_sample(const std::string& sample_token, const std::vector<CameraBox>& boxes) {
+void CameraTracksFileWriter::add_sample(const std::string& sample_token,
+                                        const std::vector<CameraBox>& boxes) {
   auto& j = file_.json();
   if (!first_) j.raw(", ");
   first_ = false;
@@ -21,7 +22,10 @@ void CameraTracksFileWriter::add_sample(const std::string& sample_token, const s
     j.raw(", \"translation\": [").number(b.translation[0]).raw(", ").number(b.translation[1]).raw(", ");
     j.number(b.translation[2]);
     j.raw("], \"size\": [").number(b.size[0]).raw(", ").number(b.size[1]).raw(", ").number(b.size[2]);
-    j.raw("], \"rotation\": [").number(pmath::cos(b.yaw / 2)).raw(", 0.0, 0.0, ").number(pmath::sin(b.yaw / 2));
+    j.raw("], \"rotation\": [")
+        .number(pmath::cos(b.yaw / 2))
+        .raw(", 0.0, 0.0, ")
+        .number(pmath::sin(b.yaw / 2));
     j.raw("], \"velocity\": [").number(b.velocity[0]).raw(", ").number(b.velocity[1]);
     j.raw("], \"tracking_id\": ").integer(static_cast<std::int64_t>(b.tracking_id));
     j.raw(", \"tracking_name\": ").string(class_name(b.name));

@@ -19,7 +19,8 @@ class FusionCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir;
-    const auto r = run("simulate --out " + data() + " --scenes 2 --seed 5 --samples-per-scene 6 --boxes-per-sample 40 "
+    const auto r = run("simulate --out " + data() +
+                       " --scenes 2 --seed 5 --samples-per-scene 6 --boxes-per-sample 40 "
                        "--camera-tracks");
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
@@ -29,9 +30,11 @@ class FusionCli : public ::testing::Test {
   }
   static std::string data() { return (dir_->path() / "sim").string(); }
   static std::string camera() { return data() + "/camera_tracks.json"; }
-  std::string track_fuse(const std::string& camera_file, const std::string& output, const std::string& extra = "") {
-    return "track --detections " + data() + "/detections.json --frames " + data() + "/frames_meta.json --config " +
-           kSource + "/configs/cbmot-fusion.json --fuse " + camera_file + " --output " + output + " " + extra;
+  std::string track_fuse(const std::string& camera_file, const std::string& output,
+                         const std::string& extra = "") {
+    return "track --detections " + data() + "/detections.json --frames " + data() +
+           "/frames_meta.json --config " + kSource + "/configs/cbmot-fusion.json --fuse " + camera_file +
+           " --output " + output + " " + extra;
   }
   // Writes a copy of the camera file with `from` replaced by `to` (first occurrence after `after`).
   std::string corrupt(const std::string& name, const std::string& from, const std::string& to,
@@ -67,8 +70,10 @@ TEST_F(FusionCli, TrackAndFuseWritesAFusedSubmissionWithCbmotsMeta) {
   EXPECT_EQ(j["meta"]["use_camera"], true);  // main.py 279-285
   EXPECT_EQ(j["meta"]["use_lidar"], true);
   EXPECT_EQ(j["results"].size(), 12u);
-  const auto e = run("eval --results " + out + " --dataroot " + data() + " --version v1.0-trainval --split val "
-                     "--output-dir " + (tmp_.path() / "eval").string());
+  const auto e = run("eval --results " + out + " --dataroot " + data() +
+                     " --version v1.0-trainval --split val "
+                     "--output-dir " +
+                     (tmp_.path() / "eval").string());
   EXPECT_EQ(e.exit_code, 0) << e.output;
 }
 
@@ -98,7 +103,8 @@ TEST_F(FusionCli, ACameraFileMissingASampleIsBadInput) {
 }
 
 TEST_F(FusionCli, UnknownClassMissingFieldNanAndTruncationAreBadInput) {
-  expect_bad_input(corrupt("class.json", "\"tracking_name\": \"car\"", "\"tracking_name\": \"spaceship\""), ", box ");
+  expect_bad_input(corrupt("class.json", "\"tracking_name\": \"car\"", "\"tracking_name\": \"spaceship\""),
+                   ", box ");
   expect_bad_input(corrupt("field.json", "\"tracking_score\": ", "\"tracking_scor\": "), "missing field");
   expect_bad_input(corrupt("nan.json", "\"translation\": [", "\"translation\": [NaN, "), ", box ");
   std::string text = read_file(camera());
@@ -123,8 +129,9 @@ TEST_F(FusionCli, AFusionConfigWithoutCameraTrackletsIsAUsageError) {
 }
 
 TEST_F(FusionCli, FusionFlagsAndSetReachTheConfig) {
-  const auto r = run("track --config cbmot-fusion --decay2 0.3 --star false --set fusion.v_weight=0.5 "
-                     "--fusion-max-distance car=2 --relink none --dump-config");
+  const auto r =
+      run("track --config cbmot-fusion --decay2 0.3 --star false --set fusion.v_weight=0.5 "
+          "--fusion-max-distance car=2 --relink none --dump-config");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
   EXPECT_EQ(j["fusion"]["decay2"], 0.3);

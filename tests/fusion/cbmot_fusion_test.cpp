@@ -95,7 +95,8 @@ TEST(CbmotFusion, IdLogFollowsTheFirstSourceAndNeverMergesTwoKnownIds) {
   auto m = make_cbmot_fusion(line4());
   m->reset_scene();
   // Frame 1: lidar 1 with camera 10 (common 1); lidar 2 alone (common 2); camera 20 alone (common 3).
-  auto f1 = fuse(*m, {lidar(0, 0, 0.6, 1), lidar(50, 0, 0.6, 2)}, {camera(0.5, 0, 0.6, 10), camera(90, 0, 0.6, 20)});
+  auto f1 = fuse(*m, {lidar(0, 0, 0.6, 1), lidar(50, 0, 0.6, 2)},
+                 {camera(0.5, 0, 0.6, 10), camera(90, 0, 0.6, 20)});
   ASSERT_EQ(f1.size(), 3u);
   EXPECT_EQ(f1[0].id, 1);
   EXPECT_EQ(f1[1].id, 2);
@@ -103,7 +104,8 @@ TEST(CbmotFusion, IdLogFollowsTheFirstSourceAndNeverMergesTwoKnownIds) {
   // Frame 2: lidar 2 now matches camera 10: both known with different common ids. CBMOT's "take the older
   // id" assigns into boolean-mask copies (fusion.py 257-261): nothing changes, the output keeps lidar 2's
   // id 2 (fusion.py 264). Lidar 3 (new) matches camera 20 (known): it adopts common id 3 (fusion.py 249-251).
-  auto f2 = fuse(*m, {lidar(50, 0, 0.6, 2), lidar(90, 0, 0.6, 3)}, {camera(50.5, 0, 0.6, 10), camera(90.5, 0, 0.6, 20)});
+  auto f2 = fuse(*m, {lidar(50, 0, 0.6, 2), lidar(90, 0, 0.6, 3)},
+                 {camera(50.5, 0, 0.6, 10), camera(90.5, 0, 0.6, 20)});
   ASSERT_EQ(f2.size(), 2u);
   EXPECT_EQ(f2[0].id, 2);
   EXPECT_EQ(f2[1].id, 3);
@@ -136,7 +138,8 @@ TEST(CbmotFusion, ScenesRestartTheIdCounter) {
 TEST(UnionMaxFusion, KeepsEverythingWithTheHigherScoreOfAPair) {
   auto m = make_union_max_fusion(line4());
   m->reset_scene();
-  const auto out = fuse(*m, {lidar(0, 0, 0.6, 1), lidar(50, 0, 0.1, 2)}, {camera(1, 0, 0.7, 1), camera(90, 0, 0.05, 2)});
+  const auto out =
+      fuse(*m, {lidar(0, 0, 0.6, 1), lidar(50, 0, 0.1, 2)}, {camera(1, 0, 0.7, 1), camera(90, 0, 0.05, 2)});
   ASSERT_EQ(out.size(), 3u);
   EXPECT_DOUBLE_EQ(out[0].box.score, 0.7);
   EXPECT_EQ(out[0].box.translation[0], 0.0);  // the first source's box
@@ -147,7 +150,8 @@ TEST(UnionMaxFusion, KeepsEverythingWithTheHigherScoreOfAPair) {
 TEST(IntersectionFusion, WritesOnlyMatchedPairs) {
   auto m = make_intersection_fusion(line4());
   m->reset_scene();
-  const auto out = fuse(*m, {lidar(0, 0, 0.6, 1), lidar(50, 0, 0.9, 2)}, {camera(1, 0, 0.7, 1), camera(90, 0, 0.8, 2)});
+  const auto out =
+      fuse(*m, {lidar(0, 0, 0.6, 1), lidar(50, 0, 0.9, 2)}, {camera(1, 0, 0.7, 1), camera(90, 0, 0.8, 2)});
   ASSERT_EQ(out.size(), 1u);
   EXPECT_DOUBLE_EQ(out[0].box.score, 0.7);
 }

@@ -6,8 +6,9 @@
 
 namespace scoretrack::fusion::testing {
 
-inline FirstTracklet lidar(double x, double y, double score, std::int64_t id, ObjectClass c = ObjectClass::car,
-                           Vec2 velocity = {0, 0}, BoxAttribute a = BoxAttribute::vehicle_parked) {
+inline FirstTracklet lidar(double x, double y, double score, std::int64_t id,
+                           ObjectClass c = ObjectClass::car, Vec2 velocity = {0, 0},
+                           BoxAttribute a = BoxAttribute::vehicle_parked) {
   FirstTracklet t;
   t.box.translation = {x, y, 1};
   t.box.size = {2, 4, 1.5};
@@ -20,7 +21,8 @@ inline FirstTracklet lidar(double x, double y, double score, std::int64_t id, Ob
   return t;
 }
 
-inline SecondTracklet camera(double x, double y, double score, std::int64_t id, ObjectClass c = ObjectClass::car) {
+inline SecondTracklet camera(double x, double y, double score, std::int64_t id,
+                             ObjectClass c = ObjectClass::car) {
   SecondTracklet t;
   t.box.translation = {x, y, 0.5};
   t.box.size = {1.9, 4.2, 1.4};

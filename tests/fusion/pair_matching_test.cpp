@@ -62,14 +62,16 @@ TEST(PairMatcher, GateScalesWithSpeedAgainstTheSceneMedianOfClassAndAttribute) {
   medians.finish();
   FusionConfig c;  // 0.4 .. 1.9, weight 0.8
   // Speed 10 against median 5: factor 2^0.8 = 1.741 -> car gate 5.223 m.
-  const std::vector<FirstTracklet> fast{lidar(0, 0, 0.5, 1, ObjectClass::car, {10, 0}, BoxAttribute::vehicle_moving)};
+  const std::vector<FirstTracklet> fast{
+      lidar(0, 0, 0.5, 1, ObjectClass::car, {10, 0}, BoxAttribute::vehicle_moving)};
   const std::vector<SecondTracklet> at5{camera(5.2, 0, 0.5, 1)};
   const std::vector<SecondTracklet> at53{camera(5.3, 0, 0.5, 1)};
   PairMatcher m(c);
   EXPECT_EQ(m.match({fast, at5, &medians})[0], 0);
   EXPECT_EQ(m.match({fast, at53, &medians})[0], -1);
   // Speed 1: factor clip(0.2^0.8 = 0.276) = 0.4 -> 1.2 m.
-  const std::vector<FirstTracklet> slow{lidar(0, 0, 0.5, 1, ObjectClass::car, {1, 0}, BoxAttribute::vehicle_moving)};
+  const std::vector<FirstTracklet> slow{
+      lidar(0, 0, 0.5, 1, ObjectClass::car, {1, 0}, BoxAttribute::vehicle_moving)};
   const std::vector<SecondTracklet> at13{camera(1.3, 0, 0.5, 1)};
   EXPECT_EQ(m.match({slow, at13, &medians})[0], -1);
 }

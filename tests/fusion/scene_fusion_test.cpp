@@ -4,6 +4,7 @@
 
 #include "fusion_test_support.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/fusion/fusion_runner.hpp"
 #include "scoretrack/fusion/scene_fusion.hpp"
 #include "scoretrack/tracking/tracker_config.hpp"
 
@@ -77,6 +78,32 @@ TEST(SceneFusion, KeepsTheHighestScoresOverTheBoxLimit) {
   ASSERT_EQ(got.size(), 2u);
   EXPECT_EQ(got[0].box.translation[0], 10.0);
   EXPECT_EQ(got[1].box.translation[0], 20.0);
+}
+
+TEST(TrackletSource, HandsTheWholeTrackletListIncludingCoastingOnesToTheFusion) {
+  // main.py 227: tracks1 = deepcopy(outputs), the tracker's whole `ret`; the min_hits filter (239) comes
+  // after the fusion. A coasting tracklet (active 0 with active_th 1.0, tracker.py 400-403) is fused but
+  // not written, and its centre has moved forward (tracker.py 404-408).
+  TrackletSource source(*tracking::preset("cbmot-score"));
+  Box car;
+  car.name = ObjectClass::car;
+  car.velocity = {2, 0};
+  car.score = 0.9;
+  Box cone;
+  cone.name = ObjectClass::traffic_cone;
+  cone.translation = {100, 0, 0};
+  cone.score = 0.5;
+  const std::vector<Box> f0{car}, f1{cone};
+  const auto t0 = source.step({"a0", 0.0, true}, f0);
+  ASSERT_EQ(t0.size(), 1u);
+  EXPECT_TRUE(t0[0].writable);
+  const auto t1 = source.step({"a1", 0.5, false}, f1);
+  ASSERT_EQ(t1.size(), 2u);      // the newborn cone first, then the coasting car
+  EXPECT_FALSE(t1[0].writable);  // a cone is tracked but not an output class
+  EXPECT_FALSE(t1[1].writable);
+  EXPECT_EQ(t1[1].ct[0], 1.0);
+  EXPECT_EQ(t1[1].box.translation[0], 0.0);
+  EXPECT_DOUBLE_EQ(t1[1].box.score, 0.7);  // decayed by 0.2
 }
 
 TEST(FusionConfig, PresetIsResultsShLine4AndDefaultsAreMainPys) {

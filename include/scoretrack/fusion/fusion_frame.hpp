@@ -16,9 +16,9 @@ namespace scoretrack::fusion {
 // A tracklet of the first source. CBMOT passes the tracker's whole list (matched, newborn and coasting,
 // written or not) to the fusion and filters by `active >= min_hits` only afterwards (main.py 227-239).
 struct FirstTracklet {
-  Box box;       // the last matched detection: class (detection_name), attribute, velocity; score = refined
-  Vec2 ct{};     // the association centre (the tracker's `ct`, moved while coasting)
-  std::int64_t id = 0;  // the source's id, unique within the scene
+  Box box;    // the last matched detection: class (detection_name), attribute, velocity; score = refined
+  Vec2 ct{};  // the association centre (the tracker's `ct`, moved while coasting)
+  std::int64_t id = 0;   // the source's id, unique within the scene
   bool writable = true;  // active >= min_hits and an output class of its tracker
 };
 

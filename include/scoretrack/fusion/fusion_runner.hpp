@@ -45,9 +45,9 @@ class TrackletSource {
 };
 
 FusionRunStats track_and_fuse_file(const tracking::TrackerConfig& tracker, const FusionConfig& fusion,
-                                   const std::filesystem::path& detections, const std::filesystem::path& camera,
-                                   const std::vector<io::Frame>& frames, const std::filesystem::path& output,
-                                   const FusionRunOptions& options = {});
+                                   const std::filesystem::path& detections,
+                                   const std::filesystem::path& camera, const std::vector<io::Frame>& frames,
+                                   const std::filesystem::path& output, const FusionRunOptions& options = {});
 
 FusionRunStats fuse_files(const FusionConfig& fusion, const std::filesystem::path& first,
                           const std::filesystem::path& second, const std::vector<io::Frame>& frames,

@@ -34,11 +34,12 @@ struct FusionStats {
 
 class SceneFusion {
  public:
-  SceneFusion(const FusionConfig& config, std::size_t max_boxes_per_sample, const std::vector<io::Frame>& frames,
-              SecondSource second, FusedSink sink);
+  SceneFusion(const FusionConfig& config, std::size_t max_boxes_per_sample,
+              const std::vector<io::Frame>& frames, SecondSource second, FusedSink sink);
   // The next frame (frames must come in order): the first source's tracklets and the first source's
   // detections of the frame, whose speeds enter the scene's medians.
-  void add_frame(std::size_t frame_index, std::vector<FirstTracklet> tracklets, std::span<const Box> detections);
+  void add_frame(std::size_t frame_index, std::vector<FirstTracklet> tracklets,
+                 std::span<const Box> detections);
   void finish();  // fuses the last scene
   const FusionStats& stats() const { return stats_; }
 

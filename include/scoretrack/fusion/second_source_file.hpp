@@ -19,9 +19,7 @@ namespace scoretrack::fusion {
 // to -2, -3, ... within the scene.
 class SceneIdMap {
  public:
-  void reset() {
-    strings_.clear();
-  }
+  void reset() { strings_.clear(); }
   std::int64_t id(std::string_view tracking_id);
 
  private:

@@ -25,21 +25,21 @@ struct CameraClassParams {
 struct CameraTrackerParams {
   // The 7 tracking classes (CenterTrack's nuScenes tracking output); other classes are not written.
   std::array<CameraClassParams, kNumTrackingClasses> per_class{{
-      {0.45, 30.0, 7.0, 0.0},   // bicycle
-      {0.70, 45.0, 8.0, 0.2},   // bus
-      {0.75, 40.0, 8.0, 0.3},   // car
-      {0.50, 32.0, 7.0, 0.0},   // motorcycle
-      {0.55, 28.0, 6.0, -0.1},  // pedestrian
-      {0.40, 35.0, 8.0, -0.3},  // trailer
-      {0.60, 40.0, 8.0, 0.0},   // truck
+      {0.55, 35.0, 7.0, 0.0},   // bicycle
+      {0.80, 50.0, 8.0, 0.2},   // bus
+      {0.85, 45.0, 8.0, 0.3},   // car
+      {0.60, 35.0, 7.0, 0.0},   // motorcycle
+      {0.70, 32.0, 6.0, -0.1},  // pedestrian
+      {0.50, 40.0, 8.0, -0.3},  // trailer
+      {0.70, 45.0, 8.0, 0.0},   // truck
   }};
-  double max_range = 60.0;           // no detection beyond (m)
-  double occlusion_exponent = 1.0;   // recall factor visible^exponent (the lidar model uses 0.3)
+  double max_range = 60.0;          // no detection beyond (m)
+  double occlusion_exponent = 0.6;  // recall factor visible^exponent (the lidar model uses 0.3)
   double burst_enter = 0.06, burst_exit = 0.4, burst_recall = 0.1;
   // Depth along the viewing ray: relative bias per object N(0, depth_bias_sigma), plus AR(1) noise with
   // relative sigma depth_sigma0 + depth_sigma_per_m * distance.
-  double depth_bias_sigma = 0.06;
-  double depth_sigma0 = 0.02, depth_sigma_per_m = 0.0015;
+  double depth_bias_sigma = 0.05;
+  double depth_sigma0 = 0.02, depth_sigma_per_m = 0.001;
   double lateral_sigma0 = 0.05, lateral_sigma_per_m = 0.004;  // metres, across the ray
   double noise_correlation = 0.7;
   double z_sigma = 0.15;

@@ -11,8 +11,8 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "scoretrack/core/classes.hpp"
-#include "scoretrack/tracking/kalman/kalman_config.hpp"
 #include "scoretrack/fusion/fusion_config.hpp"
+#include "scoretrack/tracking/kalman/kalman_config.hpp"
 #include "scoretrack/tracking/score_update.hpp"
 
 namespace scoretrack::tracking {
