@@ -102,6 +102,10 @@ FusionConfig apply_fusion_json(FusionConfig c, const nlohmann::json& j, const st
     } else if (key == "max_distance") {
       gates(v, c.max_distance, source, key);
     } else if (key == "relink") {
+      if (v.is_null()) {  // --relink none reaches here as null through set_parameter
+        c.relink = Relinking::none;
+        continue;
+      }
       const auto s = text(v, source, key);
       if (s == "cbmot")
         c.relink = Relinking::cbmot;

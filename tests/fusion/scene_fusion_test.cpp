@@ -93,17 +93,20 @@ TEST(TrackletSource, HandsTheWholeTrackletListIncludingCoastingOnesToTheFusion) 
   cone.name = ObjectClass::traffic_cone;
   cone.translation = {100, 0, 0};
   cone.score = 0.5;
-  const std::vector<Box> f0{car}, f1{cone};
+  Box moved = car;
+  moved.translation = {1, 0, 0};
+  const std::vector<Box> f0{car}, f1{moved}, f2{cone};
   const auto t0 = source.step({"a0", 0.0, true}, f0);
   ASSERT_EQ(t0.size(), 1u);
   EXPECT_TRUE(t0[0].writable);
-  const auto t1 = source.step({"a1", 0.5, false}, f1);
-  ASSERT_EQ(t1.size(), 2u);      // the newborn cone first, then the coasting car
-  EXPECT_FALSE(t1[0].writable);  // a cone is tracked but not an output class
-  EXPECT_FALSE(t1[1].writable);
-  EXPECT_EQ(t1[1].ct[0], 1.0);
-  EXPECT_EQ(t1[1].box.translation[0], 0.0);
-  EXPECT_DOUBLE_EQ(t1[1].box.score, 0.7);  // decayed by 0.2
+  (void)source.step({"a1", 0.5, false}, f1);  // matched: offset -v x 0.5 s = -1 m
+  const auto t2 = source.step({"a2", 1.0, false}, f2);
+  ASSERT_EQ(t2.size(), 2u);      // the newborn cone first, then the coasting car
+  EXPECT_FALSE(t2[0].writable);  // a cone is tracked but not an output class
+  EXPECT_FALSE(t2[1].writable);
+  EXPECT_EQ(t2[1].ct[0], 2.0);
+  EXPECT_EQ(t2[1].box.translation[0], 1.0);
+  EXPECT_DOUBLE_EQ(t2[1].box.score, 1 - 0.1 * 0.3 - 0.2);  // matched 0.97, then decayed by 0.2
 }
 
 TEST(FusionConfig, PresetIsResultsShLine4AndDefaultsAreMainPys) {

@@ -34,12 +34,12 @@ struct CameraTrackerParams {
       {0.70, 45.0, 8.0, 0.0},   // truck
   }};
   double max_range = 60.0;          // no detection beyond (m)
-  double occlusion_exponent = 0.6;  // recall factor visible^exponent (the lidar model uses 0.3)
+  double occlusion_exponent = 0.5;  // recall factor visible^exponent (the lidar model uses 0.3)
   double burst_enter = 0.06, burst_exit = 0.4, burst_recall = 0.1;
   // Depth along the viewing ray: relative bias per object N(0, depth_bias_sigma), plus AR(1) noise with
   // relative sigma depth_sigma0 + depth_sigma_per_m * distance.
-  double depth_bias_sigma = 0.05;
-  double depth_sigma0 = 0.02, depth_sigma_per_m = 0.001;
+  double depth_bias_sigma = 0.04;
+  double depth_sigma0 = 0.02, depth_sigma_per_m = 0.0008;
   double lateral_sigma0 = 0.05, lateral_sigma_per_m = 0.004;  // metres, across the ray
   double noise_correlation = 0.7;
   double z_sigma = 0.15;
