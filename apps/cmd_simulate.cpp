@@ -46,7 +46,7 @@ void add_simulate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag(
       "--camera-tracks", options->camera_tracks,
-      "Also write OUT/camera_tracks.json: a CenterTrack-like camera tracker's output (docs/simulator.md)");
+      "Also write OUT/camera_tracks.json: a CenterTrack-like camera tracker's output (docs/camera_tracker.md)");
   cmd->add_flag("--ois", *ois,
                 "Instead: write the Object Integrity Score experiment (OUT/ois_frames.json, "
                 "OUT/ois_ground_truth.json) for `persist`");

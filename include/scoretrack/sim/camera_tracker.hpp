@@ -4,7 +4,7 @@
 // depth error along the viewing ray that grows with distance and has a per-object bias, a small lateral
 // error, recall below the lidar detector's (falling faster with distance and occlusion, in bursts), noisy
 // velocities, id switches and new ids after misses, and false positives. Every number is in
-// CameraTrackerParams and documented in docs/simulator.md.
+// CameraTrackerParams and documented in docs/camera_tracker.md.
 #include <array>
 #include <cstdint>
 #include <vector>
