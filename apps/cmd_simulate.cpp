@@ -44,9 +44,9 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--samples-per-scene", options->samples_per_scene, "Key frames per scene")
       ->check(integer_in<std::size_t>(2))
       ->capture_default_str();
-  cmd->add_flag(
-      "--camera-tracks", options->camera_tracks,
-      "Also write OUT/camera_tracks.json: a CenterTrack-like camera tracker's output (docs/camera_tracker.md)");
+  cmd->add_flag("--camera-tracks", options->camera_tracks,
+                "Also write OUT/camera_tracks.json: a CenterTrack-like camera tracker's output "
+                "(docs/camera_tracker.md)");
   cmd->add_flag("--ois", *ois,
                 "Instead: write the Object Integrity Score experiment (OUT/ois_frames.json, "
                 "OUT/ois_ground_truth.json) for `persist`");
