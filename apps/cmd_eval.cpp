@@ -5,12 +5,17 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "python_script.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/eval/evaluate.hpp"
+#include "scoretrack/eval/event_log.hpp"
+#include "scoretrack/eval/extra_metrics.hpp"
+#include "scoretrack/eval/extra_metrics_output.hpp"
 #include "scoretrack/eval/metrics_output.hpp"
 #include "scoretrack/eval/run_evaluation.hpp"
 #include "scoretrack/io/atomic_file.hpp"
@@ -23,6 +28,9 @@ struct EvalArgs {
   std::string compat = "1.4";
   std::string distance_rounding = "openblas-avx2";
   bool per_scene = false;
+  bool extra_metrics = false;
+  std::string render_curves;
+  std::string events;
   unsigned threads = 0;
 };
 
@@ -57,15 +65,45 @@ void run_eval(const EvalArgs& a) {
   if (!std::filesystem::is_regular_file(a.results))
     throw InputError(a.results, "", "results file does not exist");
   io::check_output_directory(a.output_dir, "--output-dir");
+  // A missing plotting dependency is reported before any work is done.
+  std::filesystem::path curves_script;
+  if (!a.render_curves.empty()) {
+    curves_script = find_script("render_curves.py");
+    require_matplotlib("--render-curves");
+  }
 
   eval::GtLoadRequest req{a.dataroot, a.version, a.split, comma_list(a.scenes)};
   if (!a.scenes.empty() && req.scenes.empty()) throw ConfigError("--scenes: no scene names given");
   const auto prepared = eval::prepare_evaluation(
-      req, cfg, [&] { return eval::read_tracking_submission(a.results); }, a.results, options.threads);
+      req, cfg, [&] { return eval::read_tracking_submission(a.results); }, a.results, options.threads,
+      !a.events.empty());
   const auto output = eval::run_evaluation(prepared, cfg, options, a.per_scene);
-  eval::write_evaluation_files(a.output_dir, output);
 
-  std::cout << eval::format_metrics_table(output.result) << std::flush;
+  std::optional<eval::ExtraMetrics> extra;
+  if (a.extra_metrics) {
+    const auto extra_start = clock::now();
+    extra = eval::compute_extra_metrics(prepared.scenes, output.result, cfg, a.per_scene, options.threads,
+                                        options.distance_rounding);
+    spdlog::info("HOTA and Identity ({:.2f} s)",
+                 std::chrono::duration<double>(clock::now() - extra_start).count());
+  }
+  // Everything is computed before the first byte is written.
+  std::string events;
+  if (!a.events.empty()) {
+    eval::EventLogRequest request;
+    request.compat = options.compat;
+    request.rounding = options.distance_rounding;
+    events = eval::event_log_json(prepared.gt, prepared.scenes, output.result, cfg, request);
+  }
+  eval::write_evaluation_files(a.output_dir, output, extra ? &*extra : nullptr);
+  if (!a.events.empty()) io::write_file_atomically(a.events, events);
+
+  std::cout << eval::format_metrics_table(output.result);
+  if (extra) std::cout << eval::format_extra_metrics_table(*extra);
+  std::cout << std::flush;
+  if (!curves_script.empty()) {
+    run_python_script(curves_script, {a.output_dir, "--out", a.render_curves}, "--render-curves");
+  }
   spdlog::info("wrote {} ({:.2f} s in total)",
                (std::filesystem::path(a.output_dir) / "metrics_summary.json").string(),
                std::chrono::duration<double>(clock::now() - start).count());
@@ -96,6 +134,14 @@ void add_eval_command(CLI::App& app) {
                   "Whose last bits of the devkit's centre distances to reproduce: openblas-avx2 (numpy's "
                   "wheels and Debian's OpenBLAS on AVX2 CPUs), openblas-avx512, reference-blas or exact")
       ->capture_default_str();
+  cmd->add_flag("--extra-metrics", args->extra_metrics,
+                "Also compute TrackEval's HOTA (DetA, AssA, LocA, ...) and IDF1 per class at its best-MOTA "
+                "threshold (\"extra_metrics\" in metrics_summary.json)");
+  cmd->add_option("--render-curves", args->render_curves,
+                  "Folder for the devkit's metric-against-recall curves (PNG, scripts/render_curves.py)");
+  cmd->add_option("--events", args->events,
+                  "Write every MATCH / SWITCH / FN / FP at each class's best-MOTA threshold, with positions "
+                  "(JSON, docs/diagnostics.md)");
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
       ->check(integer_in<unsigned>(0))
       ->capture_default_str();

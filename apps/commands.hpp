@@ -11,5 +11,7 @@ void add_simulate_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_persist_command(CLI::App& app);
 void add_fuse_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
+void add_render_command(CLI::App& app);
 
 }  // namespace scoretrack::app

@@ -6,7 +6,8 @@
 #   VERSION   database version folder (default v1.0-trainval)
 #   RESULTS   tracking submission to evaluate (default: `scoretrack track --config centerpoint` on the
 #             simulated detections, cached next to them as tracks-centerpoint.json)
-# Prints wall seconds, CPU seconds and peak RSS of the whole command. Targets: <= 10 s, <= 1 GB.
+# Prints wall seconds, CPU seconds and peak RSS of the whole command. Targets: <= 10 s, <= 1 GB; with
+# --extra-metrics (HOTA, IDF1) at most +50 %.
 set -euo pipefail
 source "$(dirname "$0")/bench_common.sh"
 bench_build
@@ -25,12 +26,15 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 echo "results: $results ($(($(stat -c %s "$results") / 1000000)) MB), $(nproc) cores, load average: $(load_average)"
 cat "$results" "$data/$version"/*.json >/dev/null # warm the page cache
-for compat in 1.4 1.1; do
+# The devkit metrics under both motmetrics rules, then the same with TrackEval's HOTA and IDF1 added.
+for run in "1.4" "1.1" "1.4 --extra-metrics"; do
+  read -r compat extra <<<"$run"
   /usr/bin/time -v "$bin" eval --results "$results" --dataroot "$data" --version "$version" --split val \
-    --output-dir "$out/metrics" --motmetrics-compat "$compat" >"$out/table.txt" 2>"$out/time.txt" ||
+    --output-dir "$out/metrics" --motmetrics-compat "$compat" ${extra:+"$extra"} >"$out/table.txt" 2>"$out/time.txt" ||
     { cat "$out/time.txt"; exit 1; }
   amota=$(grep "^AMOTA" "$out/table.txt" | cut -f2)
-  awk -v c="$compat" -v w="$(wall_seconds "$out/time.txt")" -v cpu="$(cpu_seconds "$out/time.txt")" \
-    -v rss="$(peak_rss_kb "$out/time.txt")" -v a="$amota" \
-    'BEGIN { printf "eval --motmetrics-compat %s: %6.2f s wall, %6.2f s CPU, %6.0f MB peak RSS (AMOTA %s)\n", c, w, cpu, rss / 1024, a }'
+  hota=$(awk -F'\t' '$1 ~ /^mean/ { print " HOTA " $2 " IDF1 " $10 }' "$out/table.txt")
+  awk -v c="$run" -v w="$(wall_seconds "$out/time.txt")" -v cpu="$(cpu_seconds "$out/time.txt")" \
+    -v rss="$(peak_rss_kb "$out/time.txt")" -v a="$amota" -v h="$hota" \
+    'BEGIN { printf "eval --motmetrics-compat %s: %6.2f s wall, %6.2f s CPU, %6.0f MB peak RSS (AMOTA %s%s)\n", c, w, cpu, rss / 1024, a, h }'
 done

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/eval/extra_metrics_output.hpp"
 #include "scoretrack/eval/python_json.hpp"
 
 namespace scoretrack::eval {
@@ -93,7 +94,7 @@ std::string format_value(Metric m, double v) {
 
 }  // namespace
 
-std::string metrics_summary_json(const EvalResult& r) {
+std::string metrics_summary_json(const EvalResult& r, const ExtraMetrics* extra) {
   std::string out = "{";
   append_key(out, "label_metrics", 1, true);
   append_label_metrics(out, r, 1);
@@ -110,6 +111,10 @@ std::string metrics_summary_json(const EvalResult& r) {
     throw Error("results meta is not valid JSON");
   }
   append_python_json(out, meta, 1);
+  if (extra) {
+    append_key(out, "extra_metrics", 1, false);
+    append_extra_metrics_json(out, *extra, 1);
+  }
   append_newline_indent(out, 0);
   out.push_back('}');
   return out;
@@ -168,16 +173,24 @@ std::string format_metrics_table(const EvalResult& r) {
   return out;
 }
 
-std::string per_scene_metrics_json(const std::vector<std::pair<std::string, EvalResult>>& scenes) {
+std::string per_scene_metrics_json(const std::vector<std::pair<std::string, EvalResult>>& scenes,
+                                   const ExtraMetrics* extra) {
+  if (extra && extra->scenes.size() != scenes.size())
+    throw Error("per-scene extra metrics: scene count differs");
   std::string out = "{";
   bool first = true;
-  for (const auto& [name, r] : scenes) {
+  for (std::size_t s = 0; s < scenes.size(); ++s) {
+    const auto& [name, r] = scenes[s];
     append_key(out, name, 1, first);
     first = false;
     out.push_back('{');
     append_key(out, "label_metrics", 2, true);
     append_label_metrics(out, r, 2);
     append_aggregated(out, r, 2);
+    if (extra) {
+      append_key(out, "extra_metrics", 2, false);
+      append_extra_scene_json(out, extra->scenes[s], 2);
+    }
     append_newline_indent(out, 1);
     out.push_back('}');
   }

@@ -17,6 +17,7 @@ void MotAccumulator::update(std::span<const std::uint32_t> oids, std::span<const
   const std::int64_t previous = f - 1;  // frame ids count update calls, so the previous update is f-1
   out.gt.assign(n, GtEvent::miss);
   out.gt_distance.assign(n, std::numeric_limits<double>::quiet_NaN());
+  out.gt_partner.assign(n, -1);
   out.hyp_event.assign(m, 0);
   out.noraw_distances.clear();
   std::vector<char> om(n, 0), hm(m, 0);
@@ -35,6 +36,7 @@ void MotAccumulator::update(std::span<const std::uint32_t> oids, std::span<const
         om[i] = hm[j] = 1;
         out.gt[i] = GtEvent::match;
         out.gt_distance[i] = dist;
+        out.gt_partner[i] = static_cast<std::int32_t>(j);
         out.hyp_event[j] = 1;
         out.noraw_distances.push_back(dist);
         last_match_[o] = f;
@@ -76,6 +78,7 @@ void MotAccumulator::update(std::span<const std::uint32_t> oids, std::span<const
         const bool is_switch = paired_[o] >= 0 && paired_[o] != h;
         out.gt[i] = is_switch ? GtEvent::switch_ : GtEvent::match;
         out.gt_distance[i] = dist;
+        out.gt_partner[i] = ci;
         out.hyp_event[j] = is_switch ? 2 : 1;
         out.noraw_distances.push_back(dist);
         last_match_[o] = f;

@@ -20,7 +20,7 @@ MotmetricsCompat parse_motmetrics_compat(std::string_view text, std::string_view
 
 PreparedEvaluation prepare_evaluation(const GtLoadRequest& request, const EvalConfig& cfg,
                                       const std::function<TrackingResults()>& read_results,
-                                      const std::string& source, unsigned threads) {
+                                      const std::string& source, unsigned threads, bool keep_for_events) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const auto since = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
@@ -39,7 +39,8 @@ PreparedEvaluation prepare_evaluation(const GtLoadRequest& request, const EvalCo
   spdlog::info("results: {} samples ({:.2f} s)", results.samples.size(), since());
 
   PreparedEvaluation prepared;
-  prepared.scenes = build_scene_tracks(gt, results, cfg, &prepared.gt_counts, &prepared.pred_counts, threads);
+  prepared.scenes = build_scene_tracks(gt, results, cfg, &prepared.gt_counts, &prepared.pred_counts, threads,
+                                       keep_for_events);
   prepared.meta_json = results.meta_json;
   const auto& gc = prepared.gt_counts;
   const auto& pc = prepared.pred_counts;
@@ -47,6 +48,7 @@ PreparedEvaluation prepare_evaluation(const GtLoadRequest& request, const EvalCo
                gc.after_range, gc.after_points, gc.after_racks, gc.after_interpolation);
   spdlog::info("predicted boxes: {} -> range {} -> racks {} -> interpolated {}", pc.total, pc.after_range,
                pc.after_racks, pc.after_interpolation);
+  if (keep_for_events) prepared.gt = std::move(gt);
   return prepared;
 }
 
@@ -63,14 +65,15 @@ EvaluationOutput run_evaluation(const PreparedEvaluation& prepared, const EvalCo
   return out;
 }
 
-void write_evaluation_files(const std::filesystem::path& out_dir, const EvaluationOutput& output) {
+void write_evaluation_files(const std::filesystem::path& out_dir, const EvaluationOutput& output,
+                            const ExtraMetrics* extra) {
   // Everything is formatted before the first byte is written; all files appear together or none.
   std::filesystem::create_directories(out_dir);
   std::vector<std::pair<std::filesystem::path, std::string>> files = {
-      {out_dir / "metrics_summary.json", metrics_summary_json(output.result)},
+      {out_dir / "metrics_summary.json", metrics_summary_json(output.result, extra)},
       {out_dir / "metrics_details.json", metrics_details_json(output.result)}};
   if (!output.per_scene.empty())
-    files.emplace_back(out_dir / "metrics_per_scene.json", per_scene_metrics_json(output.per_scene));
+    files.emplace_back(out_dir / "metrics_per_scene.json", per_scene_metrics_json(output.per_scene, extra));
   std::vector<io::AtomicFile> pending;
   pending.reserve(files.size());
   for (const auto& [path, text] : files) {

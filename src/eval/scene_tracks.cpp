@@ -62,6 +62,11 @@ class Interner {
     return it->second;
   }
   std::uint32_t size() const { return static_cast<std::uint32_t>(map_.size()); }
+  std::vector<std::string> names() const {
+    std::vector<std::string> out(map_.size());
+    for (const auto& [name, id] : map_) out[id] = name;
+    return out;
+  }
 
  private:
   std::unordered_map<std::string, std::uint32_t> map_;
@@ -160,7 +165,7 @@ void add_counts(FilterCounts& into, const FilterCounts& c) {
 }
 
 SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results, const EvalConfig& cfg,
-                            FilterCounts& gc, FilterCounts& pc) {
+                            FilterCounts& gc, FilterCounts& pc, bool keep_id_names) {
   static const std::vector<TrackBox> kNoBoxes;
   SceneTracks st;
   st.token = scene.token;
@@ -218,6 +223,10 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
   st.pred = to_points(pframes);
   st.num_gt_ids = gt_ids.size();
   st.num_pred_ids = pred_ids.size();
+  if (keep_id_names) {
+    st.gt_id_names = gt_ids.names();
+    st.pred_id_names = pred_ids.names();
+  }
   return st;
 }
 
@@ -225,12 +234,13 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
 
 std::vector<SceneTracks> build_scene_tracks(const GroundTruth& gt, const TrackingResults& results,
                                             const EvalConfig& cfg, FilterCounts* gt_counts,
-                                            FilterCounts* pred_counts, unsigned threads) {
+                                            FilterCounts* pred_counts, unsigned threads, bool keep_id_names) {
   const std::size_t n = gt.scenes.size();
   std::vector<SceneTracks> out(n);
   std::vector<FilterCounts> gcs(n), pcs(n);
-  parallel_for(n, threads,
-               [&](std::size_t i) { out[i] = build_one_scene(gt.scenes[i], results, cfg, gcs[i], pcs[i]); });
+  parallel_for(n, threads, [&](std::size_t i) {
+    out[i] = build_one_scene(gt.scenes[i], results, cfg, gcs[i], pcs[i], keep_id_names);
+  });
   FilterCounts gc, pc;
   for (std::size_t i = 0; i < n; ++i) {
     add_counts(gc, gcs[i]);

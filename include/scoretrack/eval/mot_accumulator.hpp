@@ -22,6 +22,7 @@ enum class GtEvent : std::uint8_t { match, switch_, miss };
 struct FrameEvents {
   std::vector<GtEvent> gt;
   std::vector<double> gt_distance;
+  std::vector<std::int32_t> gt_partner;  // index of the hypothesis matched to GT i, -1 for a MISS
   std::vector<std::uint8_t> hyp_event;
   std::vector<double> noraw_distances;
 };

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "scoretrack/eval/evaluate.hpp"
+#include "scoretrack/eval/extra_metrics.hpp"
 
 namespace scoretrack::eval {
 
@@ -22,6 +23,7 @@ struct PreparedEvaluation {
   std::vector<SceneTracks> scenes;
   std::string meta_json = "{}";
   FilterCounts gt_counts, pred_counts;
+  GroundTruth gt;  // kept only with keep_for_events (with the id names in `scenes`), for eval --events
 };
 
 // Loads the ground truth of `request` while `read_results` (a file reader or an in-memory conversion)
@@ -29,7 +31,8 @@ struct PreparedEvaluation {
 // `source`) and builds the tracks on `threads` threads (0 = all cores).
 PreparedEvaluation prepare_evaluation(const GtLoadRequest& request, const EvalConfig& cfg,
                                       const std::function<TrackingResults()>& read_results,
-                                      const std::string& source, unsigned threads = 0);
+                                      const std::string& source, unsigned threads = 0,
+                                      bool keep_for_events = false);
 
 struct EvaluationOutput {
   EvalResult result;
@@ -41,6 +44,8 @@ EvaluationOutput run_evaluation(const PreparedEvaluation& prepared, const EvalCo
 
 // OUT/metrics_summary.json, OUT/metrics_details.json and, with per-scene metrics,
 // OUT/metrics_per_scene.json: all appear together or none (the directory is created).
-void write_evaluation_files(const std::filesystem::path& out_dir, const EvaluationOutput& output);
+// `extra` (eval --extra-metrics) adds its key to the summary and to each scene.
+void write_evaluation_files(const std::filesystem::path& out_dir, const EvaluationOutput& output,
+                            const ExtraMetrics* extra = nullptr);
 
 }  // namespace scoretrack::eval

@@ -28,6 +28,8 @@ struct SceneTracks {
   std::vector<std::vector<TrackPoint>> pred;  // per frame
   std::uint32_t num_gt_ids = 0;
   std::uint32_t num_pred_ids = 0;
+  // The id strings by interned id (instance tokens, tracking ids); only filled on request.
+  std::vector<std::string> gt_id_names, pred_id_names;
 };
 
 // Box counts along the GT pipeline (the devkit's filter log), summed over the scenes.
@@ -41,7 +43,8 @@ struct FilterCounts {
 // `threads` threads (0 = all cores); the result does not depend on it.
 std::vector<SceneTracks> build_scene_tracks(const GroundTruth& gt, const TrackingResults& results,
                                             const EvalConfig& cfg, FilterCounts* gt_counts = nullptr,
-                                            FilterCounts* pred_counts = nullptr, unsigned threads = 1);
+                                            FilterCounts* pred_counts = nullptr, unsigned threads = 1,
+                                            bool keep_id_names = false);
 
 // The 3-D oriented containment test of the devkit's points_in_box (faces inclusive).
 bool point_in_box(const Vec3& point, const Vec3& center, const Vec3& size_wlh, const Quat& rotation);

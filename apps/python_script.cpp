@@ -1,0 +1,86 @@
+#include "python_script.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+
+#include "scoretrack/core/error.hpp"
+
+extern char** environ;
+
+namespace scoretrack::app {
+namespace {
+
+constexpr const char* kInstall = "apt-get install python3-matplotlib";
+
+// Exit status of the program, -1 when it cannot be started.
+int spawn(const std::vector<std::string>& argv, bool silent) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (silent) {
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  }
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  if (!WIFEXITED(status)) return -1;
+  const int code = WEXITSTATUS(status);
+  return code == 127 ? -1 : code;
+}
+
+}  // namespace
+
+std::string python_interpreter() {
+  if (const char* p = std::getenv("SCORETRACK_PYTHON"); p && *p) return p;
+  if (::access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
+  return "python3";
+}
+
+std::filesystem::path find_script(const std::string& name) {
+  std::vector<std::filesystem::path> dirs;
+  if (const char* d = std::getenv("SCORETRACK_SCRIPTS_DIR"); d && *d) dirs.emplace_back(d);
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    dirs.push_back(exe.parent_path().parent_path() / "scripts");
+    dirs.push_back(exe.parent_path() / "scripts");
+  }
+  for (const auto& d : dirs) {
+    if (std::filesystem::is_regular_file(d / name)) return d / name;
+  }
+  throw Error("scripts/" + name +
+              " not found next to the executable; set SCORETRACK_SCRIPTS_DIR to the "
+              "repository's scripts folder");
+}
+
+void require_matplotlib(const std::string& what) {
+  const std::string python = python_interpreter();
+  const int rc = spawn({python, "-c", "import matplotlib"}, true);
+  if (rc == -1)
+    throw Error(what + ": " + python +
+                " not found; install it with: apt-get install python3 python3-matplotlib");
+  if (rc != 0)
+    throw Error(what + ": matplotlib is missing for " + python + "; install it with: " + kInstall +
+                " (or set SCORETRACK_PYTHON to an interpreter that has it)");
+}
+
+void run_python_script(const std::filesystem::path& script, const std::vector<std::string>& args,
+                       const std::string& what) {
+  std::vector<std::string> argv = {python_interpreter(), script.string()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const int rc = spawn(argv, false);
+  if (rc != 0)
+    throw Error(what + ": " + script.string() + " failed (exit status " + std::to_string(rc) + ")");
+}
+
+}  // namespace scoretrack::app

@@ -1,0 +1,24 @@
+#pragma once
+// The plotting commands draw with matplotlib scripts from scripts/ (never a plotting library in C++):
+// finding the interpreter and the script, checking matplotlib, and running it.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace scoretrack::app {
+
+// $SCORETRACK_PYTHON, else /usr/bin/python3 (Debian's python3-matplotlib belongs to it), else python3.
+std::string python_interpreter();
+
+// scripts/NAME: $SCORETRACK_SCRIPTS_DIR, else ../scripts or ./scripts next to the executable (build
+// trees inside the repository). Throws Error when none exists.
+std::filesystem::path find_script(const std::string& name);
+
+// Throws Error with the install command when the interpreter is missing or cannot import matplotlib.
+void require_matplotlib(const std::string& what);
+
+// Runs `python script args...` (inheriting stdout and stderr); throws Error naming `what` on failure.
+void run_python_script(const std::filesystem::path& script, const std::vector<std::string>& args,
+                       const std::string& what);
+
+}  // namespace scoretrack::app

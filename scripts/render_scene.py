@@ -1,0 +1,174 @@
+#!/usr/bin/env python3
+"""Bird's-eye pictures of one scene from an events file (`scoretrack eval --events FILE`).
+
+  render_scene.py EVENTS --scene NAME [--class car] [--frames A:B] [--trail 5] [--out DIR]
+
+Per frame (DIR/<scene>_<index>.png, 800 x 800 px, centred on the ego within the largest class range
+shown): GT boxes as black squares, predictions as dots coloured by track id with the track's trail over
+the last --trail frames, each event as the evaluation counted it at the class's best-MOTA threshold:
+TP (grey link from GT to its track), FP (red ring), FN (red cross on the GT), ID switch (magenta star and
+link). Plus DIR/<scene>_summary.png (1000 x 1000 px, map coordinates): every predicted track over the
+scene, GT tracks in grey, the misses and the id switches marked. --frames A:B takes frames A to B-1.
+
+Needs matplotlib (Debian: apt-get install python3-matplotlib; that one belongs to /usr/bin/python3).
+"""
+import argparse
+import json
+import os
+import sys
+import zlib
+
+
+def track_color(cmap, track):
+    return cmap(zlib.crc32(track.encode()) % 20 / 19.0)
+
+
+def parse_frames(text, count):
+    if not text:
+        return 0, count
+    try:
+        a, b = text.split(":")
+        start = int(a) if a else 0
+        stop = int(b) if b else count
+    except ValueError:
+        sys.exit("render_scene.py: --frames: expected A:B, got '%s'" % text)
+    if not 0 <= start < stop <= count:
+        sys.exit("render_scene.py: --frames %s: the scene has frames 0 to %d" % (text, count - 1))
+    return start, stop
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("events")
+    parser.add_argument("--scene", required=True)
+    parser.add_argument("--class", dest="cls", help="only this class (default: all evaluated classes)")
+    parser.add_argument("--frames", help="A:B, frames A to B-1 (default: all)")
+    parser.add_argument("--trail", type=int, default=5, help="frames of track history drawn (default 5)")
+    parser.add_argument("--out", default=".")
+    args = parser.parse_args()
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        from matplotlib.lines import Line2D
+    except ImportError:
+        sys.exit("render_scene.py: matplotlib is missing for %s; install it with: apt-get install "
+                 "python3-matplotlib" % sys.executable)
+    try:
+        with open(args.events) as f:
+            log = json.load(f)
+    except (OSError, ValueError) as e:
+        sys.exit("render_scene.py: %s: %s" % (args.events, e))
+    scenes = {s["name"]: s for s in log["scenes"]}
+    if args.scene not in scenes:
+        sys.exit("render_scene.py: %s: no scene '%s' (has %s)" % (args.events, args.scene, ", ".join(sorted(scenes))))
+    if args.cls and args.cls not in log["classes"]:
+        sys.exit("render_scene.py: --class %s: not an evaluated class (%s)" % (args.cls, ", ".join(log["classes"])))
+    scene = scenes[args.scene]
+    frames = scene["frames"]
+    start, stop = parse_frames(args.frames, len(frames))
+    classes = [args.cls] if args.cls else list(log["classes"])
+    extent = max(log["classes"][c]["range"] for c in classes) if classes else 50.0
+    cmap = plt.get_cmap("tab20")
+    os.makedirs(args.out, exist_ok=True)
+
+    def events(frame):
+        return [e for e in frame["events"] if e["class"] in classes]
+
+    history = {}  # track -> [(frame index, x, y)]
+    for frame in frames[:stop]:
+        for e in events(frame):
+            if "track" in e:
+                history.setdefault(e["track"], []).append((frame["index"], *e["track_xy"]))
+
+    legend = [Line2D([], [], marker="s", ls="", mfc="none", mec="k", label="GT"),
+              Line2D([], [], marker="o", ls="", color="tab:blue", label="track (colour = id)"),
+              Line2D([], [], color="0.5", label="TP"),
+              Line2D([], [], marker="o", ls="", mfc="none", mec="red", ms=11, label="FP"),
+              Line2D([], [], marker="x", ls="", color="red", label="FN"),
+              Line2D([], [], marker="*", ls="", color="magenta", ms=12, label="ID switch")]
+    written = 0
+    for frame in frames[start:stop]:
+        ex, ey = frame["ego_xy"]
+        fig, ax = plt.subplots(figsize=(8, 8))
+        counts = {"match": 0, "switch": 0, "fp": 0, "fn": 0}
+        for e in events(frame):
+            counts[e["type"]] += 1
+            if "gt_xy" in e:
+                gx, gy = e["gt_xy"][0] - ex, e["gt_xy"][1] - ey
+                ax.plot(gx, gy, marker="s", ms=8, mfc="none", mec="k", ls="")
+            if "track_xy" in e:
+                px, py = e["track_xy"][0] - ex, e["track_xy"][1] - ey
+                color = track_color(cmap, e["track"])
+                trail = [(x - ex, y - ey) for (i, x, y) in history[e["track"]]
+                         if frame["index"] - args.trail <= i <= frame["index"]]
+                if len(trail) > 1:
+                    ax.plot([t[0] for t in trail], [t[1] for t in trail], color=color, lw=1.5, alpha=0.7)
+                ax.plot(px, py, marker="o", ms=5, color=color, ls="")
+            if e["type"] == "match":
+                ax.plot([gx, px], [gy, py], color="0.5", lw=1)
+            elif e["type"] == "switch":
+                ax.plot([gx, px], [gy, py], color="magenta", lw=1.5)
+                ax.plot(gx, gy, marker="*", ms=14, color="magenta", ls="")
+            elif e["type"] == "fp":
+                ax.plot(px, py, marker="o", ms=11, mfc="none", mec="red", ls="")
+            elif e["type"] == "fn":
+                ax.plot(gx, gy, marker="x", ms=8, color="red", ls="")
+        ax.plot(0, 0, marker="^", ms=10, color="k", ls="")
+        ax.add_patch(plt.Circle((0, 0), extent, fill=False, ls="--", color="0.7"))
+        ax.set_xlim(-extent, extent)
+        ax.set_ylim(-extent, extent)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x - ego x (m)")
+        ax.set_ylabel("y - ego y (m)")
+        ax.set_title("%s frame %d (%s): TP %d  FP %d  FN %d  IDS %d" % (
+            args.scene, frame["index"], args.cls or "all classes", counts["match"], counts["fp"], counts["fn"],
+            counts["switch"]))
+        ax.legend(handles=legend, loc="upper right", fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.out, "%s_%03d.png" % (args.scene, frame["index"])), dpi=100)
+        plt.close(fig)
+        written += 1
+
+    # Summary: the whole scene in map coordinates.
+    fig, ax = plt.subplots(figsize=(10, 10))
+    gt_tracks, totals = {}, {"match": 0, "switch": 0, "fp": 0, "fn": 0}
+    for frame in frames[start:stop]:
+        for e in events(frame):
+            totals[e["type"]] += 1
+            if "gt_xy" in e:
+                gt_tracks.setdefault(e["gt"], []).append(e["gt_xy"])
+            if e["type"] == "fn":
+                ax.plot(*e["gt_xy"], marker=".", ms=4, color="red", ls="")
+    for pts in gt_tracks.values():
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], color="0.75", lw=4, solid_capstyle="round")
+    for track, pts in history.items():
+        pts = [p for p in pts if start <= p[0] < stop]
+        if pts:
+            ax.plot([p[1] for p in pts], [p[2] for p in pts], color=track_color(cmap, track), lw=1.2, marker=".",
+                    ms=3)
+    for frame in frames[start:stop]:
+        for e in events(frame):
+            if e["type"] == "switch":
+                ax.plot(*e["gt_xy"], marker="*", ms=16, color="magenta", ls="")
+    ego = [f["ego_xy"] for f in frames[start:stop]]
+    ax.plot([p[0] for p in ego], [p[1] for p in ego], color="k", lw=2, ls="--")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title("%s (%s), frames %d-%d: TP %d  FP %d  FN %d  IDS %d" % (
+        args.scene, args.cls or "all classes", start, stop - 1, totals["match"], totals["fp"], totals["fn"],
+        totals["switch"]))
+    ax.legend(handles=[Line2D([], [], color="0.75", lw=4, label="GT track"),
+                       Line2D([], [], color="tab:blue", marker=".", label="predicted track (colour = id)"),
+                       Line2D([], [], marker=".", ls="", color="red", label="FN"),
+                       Line2D([], [], marker="*", ls="", color="magenta", ms=12, label="ID switch"),
+                       Line2D([], [], color="k", ls="--", label="ego")], loc="upper right", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "%s_summary.png" % args.scene), dpi=100)
+    plt.close(fig)
+    print("wrote %d frame pictures and the summary of %s to %s" % (written, args.scene, args.out))
+
+
+if __name__ == "__main__":
+    main()
