@@ -188,10 +188,10 @@ TEST(Render, WritesAPicturePerFrameAndTheSceneSummary) {
   }
   EXPECT_FALSE(std::filesystem::exists(out / "scene-9001_000.png"));
   EXPECT_EQ(png_size(out / "scene-9001_summary.png"), std::make_pair(1000u, 1000u));
-  const CliRun bad = run("render --results " + (dir.path() / "results.json").string() + " --dataroot " +
-                             dir.path().string() + " --version v1.0-mini --split mysplit --scene nope --out " +
-                             out.string(),
-                         dir, "SCORETRACK_SCRIPTS_DIR=" + std::string(SCORETRACK_SOURCE_DIR) + "/scripts");
+  const CliRun bad =
+      run("render --results " + (dir.path() / "results.json").string() + " --dataroot " +
+              dir.path().string() + " --version v1.0-mini --split mysplit --scene nope --out " + out.string(),
+          dir, "SCORETRACK_SCRIPTS_DIR=" + std::string(SCORETRACK_SOURCE_DIR) + "/scripts");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("nope"), std::string::npos);
 }
