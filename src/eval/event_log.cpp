@@ -59,8 +59,9 @@ void class_events(const SceneTracks& scene, ObjectClass cls, std::optional<doubl
     dist.resize(n * m);
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < m; ++j) {
-        const double d = center_distance(g[i]->x, g[i]->y, squared_norm(g[i]->x, g[i]->y), p[j]->x, p[j]->y,
-                                         squared_norm(p[j]->x, p[j]->y), product_rounding(rounding, n, m, j));
+        const double d =
+            center_distance(g[i]->x, g[i]->y, squared_norm(g[i]->x, g[i]->y), p[j]->x, p[j]->y,
+                            squared_norm(p[j]->x, p[j]->y), product_rounding(rounding, n, m, i, j));
         dist[i * m + j] = d >= cfg.dist_th_tp ? kNaN : d;
       }
     acc.update(gids, pids, dist, ev);

@@ -89,7 +89,7 @@ Sequence build_sequence(const SceneTracks& scene, ObjectClass cls, std::optional
       for (std::size_t j = 0; j < m; ++j)
         out.similarity[i * m + j] =
             std::max(0.0, 1.0 - center_distance(gx[i], gy[i], gg[i], px[j], py[j], pp[j],
-                                                product_rounding(rounding, n, m, j)) /
+                                                product_rounding(rounding, n, m, i, j)) /
                                     dist_th_tp);
   }
   seq.num_gt_ids = gt_ids.count();
