@@ -3,12 +3,17 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/interrupt.hpp"
+#include "signal_handling.hpp"
 
 int main(int argc, char** argv) {
+  // Before any thread starts, so that every thread inherits the blocked signals.
+  scoretrack::app::SignalHandling signals;
   CLI::App app{"scoretrack: fast nuScenes-style 3D multi-object tracking and its evaluation"};
   app.require_subcommand(1);
   app.fallthrough();  // -v/-q also after the subcommand
@@ -35,8 +40,16 @@ int main(int argc, char** argv) {
     spdlog::set_level(verbose ? spdlog::level::debug : quiet ? spdlog::level::warn : spdlog::level::info);
   });
 
+  // A signal makes the run stop where it is; every temporary file is gone by the time main() returns.
+  const auto interrupted = [] {
+    const int s = scoretrack::interrupt_signal();
+    spdlog::error("interrupted by SIG{}: stopped, temporary files removed", sigabbrev_np(s));
+    return 128 + s;
+  };
   try {
     app.parse(argc, argv);
+  } catch (const scoretrack::Interrupted&) {
+    return interrupted();
   } catch (const CLI::ParseError& e) {
     // --help and --version-info exit 0; every command-line mistake is "bad parameters" (2), on one line.
     if (e.get_exit_code() == 0) return app.exit(e);
@@ -50,7 +63,10 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
+    if (scoretrack::interrupt_signal()) return interrupted();
     return 1;
   }
+  // A signal that came too late for any loop to notice still decides the exit code.
+  if (scoretrack::interrupt_signal()) return interrupted();
   return 0;
 }

@@ -178,6 +178,8 @@ EvalConfig load_eval_config(const std::filesystem::path& path) {
     j = nlohmann::ordered_json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(path.string() + ": malformed JSON at byte " + std::to_string(e.byte));
+  } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range
+    throw ConfigError(path.string() + ": a number is out of range");
   }
   return eval_config_from_json(j, path.string());
 }

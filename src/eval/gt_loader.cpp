@@ -251,7 +251,13 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
         b.translation = r.numbers<3>("translation");
         b.size = r.numbers<3>("size");
         b.rotation = r.numbers<4>("rotation");
-        b.num_pts = static_cast<int>(r.integer("num_lidar_pts") + r.integer("num_radar_pts"));
+        // Python adds without overflow; counts this large are no point counts (and would overflow here).
+        constexpr std::int64_t kMaxPoints = 1'000'000'000;
+        const std::int64_t lidar = r.integer("num_lidar_pts");
+        const std::int64_t radar = r.integer("num_radar_pts");
+        if (lidar < -kMaxPoints || lidar > kMaxPoints) r.fail("num_lidar_pts", "out of range");
+        if (radar < -kMaxPoints || radar > kMaxPoints) r.fail("num_radar_pts", "out of range");
+        b.num_pts = static_cast<int>(lidar + radar);
         b.name = it->second.cls;
         b.instance_token = instance;
         s.boxes.push_back(std::move(b));

@@ -7,6 +7,8 @@
 #include <thread>
 #include <vector>
 
+#include "scoretrack/core/interrupt.hpp"
+
 namespace scoretrack::eval {
 
 unsigned resolve_threads(unsigned threads) {
@@ -17,14 +19,17 @@ void parallel_for(std::size_t count, unsigned threads, const std::function<void(
   if (count == 0) return;
   const unsigned n = std::max(1u, std::min<unsigned>(resolve_threads(threads), static_cast<unsigned>(count)));
   if (n == 1) {
-    for (std::size_t i = 0; i < count; ++i) task(i);
+    for (std::size_t i = 0; i < count; ++i) {
+      throw_if_interrupted();
+      task(i);
+    }
     return;
   }
   std::atomic<std::size_t> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;
   auto worker = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < count;) {
+    for (std::size_t i; !interrupt_signal() && (i = next.fetch_add(1)) < count;) {
       try {
         task(i);
       } catch (...) {
@@ -39,6 +44,7 @@ void parallel_for(std::size_t count, unsigned threads, const std::function<void(
   worker();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+  throw_if_interrupted();  // the workers stopped early
 }
 
 }  // namespace scoretrack::eval

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/interrupt.hpp"
 
 namespace scoretrack::eval {
 namespace {
@@ -87,6 +88,7 @@ std::size_t TableStream::for_each(const RecordFn& fn) {
   while (state != State::done) {
     if (pos >= buf.size()) {
       if (eof) break;
+      throw_if_interrupted();
       // Keep memory bounded: parse what is complete before reading on.
       if (batch_records == 0 || batch_end - batch_start >= batch_bytes_) flush();
       const std::size_t old = buf.size();

@@ -5,45 +5,85 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
 #include "scoretrack/core/error.hpp"
 
 namespace scoretrack::io {
+namespace {
 
-AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
-  const auto dir = target_.has_parent_path() ? target_.parent_path() : std::filesystem::path(".");
-  if (!std::filesystem::is_directory(dir)) {
-    throw Error(target_.string() + ": output directory " + dir.string() + " does not exist");
-  }
-  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "." + std::string.
+// A hidden name next to the target: ".NAME" + suffix. Appended piecewise: GCC 12 warns falsely
+// (-Wrestrict) on "." + std::string.
+std::filesystem::path hidden_name(const std::filesystem::path& dir, const std::filesystem::path& target,
+                                  std::string_view suffix) {
   std::string name(1, '.');
-  name += target_.filename().string();
-  name += ".tmp-XXXXXX";
-  const std::string pattern = (dir / name).string();
+  name += target.filename().string();
+  name += suffix;
+  return dir / name;
+}
+
+// Makes a completed rename or link durable: without it a power loss may forget the new name even
+// though the data were synced. Best effort: some filesystems refuse fsync on directories.
+void sync_directory(const std::filesystem::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+std::string errno_text() {
+  return std::strerror(errno);
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::filesystem::path target, TempFileKind kind) : target_(std::move(target)) {
+  dir_ = target_.has_parent_path() ? target_.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(dir_)) {
+    throw Error(target_.string() + ": output directory " + dir_.string() + " does not exist");
+  }
+  // SCORETRACK_TMPFILE=named forces the fallback: for its tests, and for filesystems that accept
+  // O_TMPFILE but cannot link the file.
+  if (const char* env = std::getenv("SCORETRACK_TMPFILE"); env && std::string_view(env) == "named")
+    kind = TempFileKind::named;
+#ifdef O_TMPFILE
+  // Linking an unnamed file into place needs /proc/self/fd (or privileges); without it, or on
+  // filesystems without O_TMPFILE (EOPNOTSUPP, EISDIR on old kernels), use a named temporary file.
+  if (kind == TempFileKind::automatic && ::access("/proc/self/fd", X_OK) == 0) {
+    fd_ = ::open(dir_.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+    if (fd_ >= 0) {
+      anonymous_ = true;
+      return;
+    }
+  }
+#else
+  (void)kind;
+#endif
+  const std::string pattern = hidden_name(dir_, target_, ".tmp-XXXXXX").string();
   std::vector<char> buf(pattern.begin(), pattern.end());
   buf.push_back('\0');
-  fd_ = ::mkstemp(buf.data());
-  if (fd_ < 0) throw Error(target_.string() + ": cannot create temporary file: " + std::strerror(errno));
-  temp_ = buf.data();
+  fd_ = ::mkostemp(buf.data(), O_CLOEXEC);
+  if (fd_ < 0) throw Error(target_.string() + ": cannot create temporary file: " + errno_text());
+  temp_ = TempFileRegistration(buf.data());
 }
 
 AtomicFile::AtomicFile(AtomicFile&& other) noexcept
     : target_(std::move(other.target_)),
+      dir_(std::move(other.dir_)),
       temp_(std::move(other.temp_)),
       fd_(other.fd_),
+      anonymous_(other.anonymous_),
       committed_(other.committed_) {
   other.fd_ = -1;
   other.committed_ = true;
 }
 
 AtomicFile::~AtomicFile() {
+  // An unnamed file disappears with its descriptor; a named one is removed.
   if (fd_ >= 0) ::close(fd_);
-  if (!committed_ && !temp_.empty()) {
-    std::error_code ec;
-    std::filesystem::remove(temp_, ec);
-  }
+  if (!committed_ && !temp_.path().empty()) ::unlink(temp_.path().c_str());
 }
 
 void AtomicFile::write(std::string_view bytes) {
@@ -51,24 +91,67 @@ void AtomicFile::write(std::string_view bytes) {
     const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw Error(target_.string() + ": write failed: " + std::strerror(errno));
+      throw Error(target_.string() + ": write failed: " + errno_text());
     }
     bytes.remove_prefix(static_cast<std::size_t>(n));
   }
 }
 
+void AtomicFile::link_into_place() {
+  const std::string proc = "/proc/self/fd/" + std::to_string(fd_);
+  // 0 or the errno of the failure.
+  const auto link_as = [&](const std::filesystem::path& name) {
+    if (::linkat(fd_, "", AT_FDCWD, name.c_str(), AT_EMPTY_PATH) == 0) return 0;
+    if (errno == EEXIST) return EEXIST;
+    // AT_EMPTY_PATH needs CAP_DAC_READ_SEARCH; the /proc link works for everyone.
+    if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) == 0) return 0;
+    return errno;
+  };
+  int err = link_as(target_);
+  if (err == 0) return;
+  if (err != EEXIST) {
+    throw Error(target_.string() + ": cannot link the output into place: " + std::strerror(err));
+  }
+  // linkat never replaces a file: an existing output is replaced by linking under a temporary name and
+  // renaming that over it (rename is atomic). The name is registered before it exists, so that the
+  // signal cleanup cannot miss it.
+  for (unsigned attempt = 0;; ++attempt) {
+    const auto name =
+        hidden_name(dir_, target_, ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(attempt));
+    TempFileRegistration registration(name);
+    err = link_as(name);
+    if (err == EEXIST) continue;
+    if (err != 0) {
+      throw Error(target_.string() + ": cannot link the output into place: " + std::strerror(err));
+    }
+    if (::rename(name.c_str(), target_.c_str()) != 0) {
+      const std::string why = errno_text();
+      ::unlink(name.c_str());
+      throw Error(target_.string() + ": cannot rename the output into place: " + why);
+    }
+    return;
+  }
+}
+
 void AtomicFile::commit() {
-  // mkstemp creates 0600; results are ordinary files, so give them the usual permissions.
+  // Temporary files are created 0600 (mkstemp) or under the umask: results are ordinary files.
   ::fchmod(fd_, 0644);
+  // The data reach the disk before the name does: a crash never shows a truncated file under it.
+  if (::fsync(fd_) != 0) throw Error(target_.string() + ": fsync failed: " + errno_text());
+  if (anonymous_) link_into_place();
   if (::close(fd_) != 0) {
     fd_ = -1;
-    throw Error(target_.string() + ": close failed: " + std::strerror(errno));
+    throw Error(target_.string() + ": close failed: " + errno_text());
   }
   fd_ = -1;
-  std::error_code ec;
-  std::filesystem::rename(temp_, target_, ec);
-  if (ec) throw Error(target_.string() + ": cannot rename temporary file into place: " + ec.message());
+  if (!anonymous_) {
+    std::error_code ec;
+    std::filesystem::rename(temp_.path(), target_, ec);
+    if (ec) throw Error(target_.string() + ": cannot rename temporary file into place: " + ec.message());
+    temp_.release();
+  }
   committed_ = true;
+  sync_directory(dir_);
 }
 
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes) {

@@ -38,6 +38,8 @@ std::vector<Frame> read_frames_meta(const std::filesystem::path& path) {
     doc = nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path.string(), "byte " + std::to_string(e.byte), "malformed JSON");
+  } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range
+    throw InputError(path.string(), "", "a number is out of range");
   }
   const auto it = doc.is_object() ? doc.find("frames") : doc.end();
   if (it == doc.end() || !it->is_array()) throw InputError(path.string(), "", "expected {\"frames\": [...]}");

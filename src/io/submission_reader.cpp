@@ -17,6 +17,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/io/json_scan.hpp"
 
 namespace scoretrack::io {
@@ -192,6 +193,7 @@ class BlockScanner {
 
  private:
   bool refill() {
+    throw_if_interrupted();  // once per block: a gigabyte scan stops within a millisecond or so
     std::size_t keep_from = end_;
     if (marked_) keep_from = mark_;
     const std::size_t kept = end_ - keep_from;

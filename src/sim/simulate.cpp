@@ -13,6 +13,7 @@
 #include "frames_meta_writer.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/io/splits.hpp"
 #include "scoretrack/sim/camera_tracker.hpp"
 #include "scoretrack/sim/detector.hpp"
@@ -164,6 +165,7 @@ SimulateSummary simulate(const SimulateOptions& o) {
     std::optional<CameraTrackerModel> camera_tracker;
     if (camera) camera_tracker.emplace(camera_params, world, scene_rng.fork(3));
     for (std::size_t k = 0; k < world.timestamps_us.size(); ++k) {
+      throw_if_interrupted();
       const std::string sample = tokens.make(TokenKind::sample, s, k);
       const auto boxes = detector.detect(k, o.boxes_per_sample);
       detections.add_sample(sample, boxes);

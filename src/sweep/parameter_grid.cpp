@@ -162,6 +162,8 @@ std::vector<GridAxis> load_grid_file(const std::filesystem::path& path) {
     j = nlohmann::ordered_json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(path.string() + ": malformed JSON at byte " + std::to_string(e.byte));
+  } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range
+    throw ConfigError(path.string() + ": a number is out of range");
   }
   return axes_from_json(j, path.string());
 }

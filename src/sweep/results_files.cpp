@@ -26,6 +26,8 @@ std::vector<SweepRow> read_results(const std::filesystem::path& dir) {
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(path.string(), "line " + std::to_string(n),
                        "malformed JSON at column " + std::to_string(e.byte));
+    } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range
+      throw InputError(path.string(), "line " + std::to_string(n), "a number is out of range");
     }
     rows.push_back(row_from_json(j, path.string(), "line " + std::to_string(n)));
   }

@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/interrupt.hpp"
 
 namespace scoretrack::sweep {
 
@@ -65,6 +66,7 @@ SweepRunResult run_configurations(const SweepData& data, const ParameterGrid& gr
   auto worker = [&] {
     for (std::size_t k; !stop && (k = next.fetch_add(1)) < total;) {
       try {
+        throw_if_interrupted();
         const auto config = grid.config(indices[k]);
         const ConfigEvaluation ev = evaluate_config(data, config, 1);
         SweepRow row =

@@ -14,6 +14,7 @@
 #include "scoretrack/core/bounded_queue.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/io/tracking_writer.hpp"
 
 namespace scoretrack::tracking {
@@ -28,6 +29,7 @@ void FrameTracker::reset() {
 }
 
 std::span<const TrackOutput> FrameTracker::step(std::span<const Box> dets, double lag) {
+  throw_if_interrupted();  // every frame of every tracker (track, sweep) passes here
   // Every tracker sees the whole frame (an empty frame ends all tracklets, as in the references).
   const std::vector<TrackOutput>* stepped = &merged_;
   if (trackers_.size() == 1) {
@@ -126,6 +128,8 @@ std::string output_meta_json(const std::optional<std::string>& detection_meta,
       meta = nlohmann::json::parse(*detection_meta);
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(source, "\"meta\"", "malformed JSON");
+    } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range
+      throw InputError(source, "\"meta\"", "a number is out of range");
     }
     if (!meta.is_object()) throw InputError(source, "\"meta\"", "must be an object");
   }

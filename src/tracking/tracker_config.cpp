@@ -4,7 +4,9 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "scoretrack/core/error.hpp"
@@ -51,6 +53,12 @@ double number(const nlohmann::json& j, const std::string& source, std::string_vi
 
 int integer(const nlohmann::json& j, const std::string& source, std::string_view key) {
   if (!j.is_number_integer()) bad(source, key, "expected an integer");
+  // get<int> would wrap a larger value silently (4294967299 -> 3).
+  if (j.is_number_unsigned() ? j.get<std::uint64_t>() > std::numeric_limits<int>::max()
+                             : (j.get<std::int64_t>() > std::numeric_limits<int>::max() ||
+                                j.get<std::int64_t>() < std::numeric_limits<int>::min())) {
+    bad(source, key, "integer out of range");
+  }
   return j.get<int>();
 }
 
@@ -273,6 +281,8 @@ TrackerConfig load_config_file(const std::string& path, TrackerConfig base) {
     j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(path + ": malformed JSON at byte " + std::to_string(e.byte));
+  } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range
+    throw ConfigError(path + ": a number is out of range");
   }
   return apply_config_json(std::move(base), j, path);
 }
@@ -344,8 +354,8 @@ void set_parameter(TrackerConfig& c, std::string_view name, std::string_view val
     v = nullptr;
   else if (s == "true" || s == "false")
     v = (s == "true");
-  else if (is_number && s.find_first_of(".eE") == std::string::npos)
-    v = static_cast<long long>(d);
+  else if (is_number && s.find_first_of(".eE") == std::string::npos && std::abs(d) < 9e18)
+    v = static_cast<long long>(d);  // (larger values stay doubles and fail as non-integers)
   else if (is_number)
     v = d;
   else

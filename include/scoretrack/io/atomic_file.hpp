@@ -1,15 +1,27 @@
 #pragma once
-// An output file that appears under its final name only when complete: bytes go to a temporary file
-// in the same directory, commit() renames it into place, and destruction without commit() removes it.
+// An output file that appears under its final name only when complete. On Linux the bytes go to an
+// unnamed file in the target's directory (O_TMPFILE), so a process killed in any way (even SIGKILL)
+// leaves nothing behind; commit() fsyncs it and links it into place. Where the filesystem has no
+// O_TMPFILE, a named temporary file `.NAME.tmp-XXXXXX` in the same directory is used and renamed;
+// while it exists it is listed in the temp file registry for the CLI's signal cleanup. Destruction
+// without commit() removes the temporary file. After commit() the directory is fsynced as well, so a
+// crash or power loss shows either the old file or the complete new one under the final name.
 #include <filesystem>
 #include <string>
 #include <string_view>
 
+#include "scoretrack/io/temp_file_registry.hpp"
+
 namespace scoretrack::io {
+
+enum class TempFileKind {
+  automatic,  // O_TMPFILE where supported, else a named temporary file
+  named,      // always the named temporary file (the fallback; also for tests)
+};
 
 class AtomicFile {
  public:
-  explicit AtomicFile(std::filesystem::path target);
+  explicit AtomicFile(std::filesystem::path target, TempFileKind kind = TempFileKind::automatic);
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
   AtomicFile(AtomicFile&& other) noexcept;
@@ -20,12 +32,19 @@ class AtomicFile {
   void commit();
 
   const std::filesystem::path& target() const { return target_; }
-  const std::filesystem::path& temp_path() const { return temp_; }
+  // Whether the temporary file is unnamed (O_TMPFILE).
+  bool anonymous() const { return anonymous_; }
+  // The named temporary file; empty when anonymous().
+  const std::filesystem::path& temp_path() const { return temp_.path(); }
 
  private:
+  void link_into_place();
+
   std::filesystem::path target_;
-  std::filesystem::path temp_;
+  std::filesystem::path dir_;
+  TempFileRegistration temp_;
   int fd_ = -1;
+  bool anonymous_ = false;
   bool committed_ = false;
 };
 
