@@ -13,6 +13,7 @@ option(SCORETRACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(SCORETRACK_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(SCORETRACK_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(SCORETRACK_PYTHON "Build the Python extension module (python/)" OFF)
+option(SCORETRACK_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 find_package(simdjson REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -81,4 +82,8 @@ endif()
 
 if(SCORETRACK_PYTHON)
   add_subdirectory(python)
+endif()
+
+if(SCORETRACK_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(build-essential cmake libsimdjson-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
           libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev time
           pybind11-dev python3-dev python3-pytest python3-setuptools python3-wheel python3-pip python3-matplotlib
-          python3-numpy libopenblas0-pthread libblas3)  # numpy on both BLAS: scripts/test_distance_rounding.sh
+          python3-numpy libopenblas0-pthread libblas3  # numpy on both BLAS: scripts/test_distance_rounding.sh
+          clang libclang-rt-14-dev llvm)  # clang, libFuzzer and llvm-symbolizer: scripts/fuzz.sh
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

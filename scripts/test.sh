@@ -23,3 +23,5 @@ rm -rf "$py_build/site"
   --no-deps --target "$py_build/site" .)
 PYTHONPATH=$py_build/site SCORETRACK_BINARY=$py_build/scoretrack \
   "$PYTHON" -m pytest -q -p no:cacheprovider "$root/tests/python"
+# A short run of every fuzz target (about 30 s each, two at a time).
+"$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-30}"

@@ -1,0 +1,30 @@
+# libFuzzer targets, one per reader of outside input (README "Fuzzing"). Configure with clang:
+#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DSCORETRACK_FUZZ=ON -DSCORETRACK_BUILD_TESTS=OFF
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SCORETRACK_FUZZ needs clang (libFuzzer): set CXX=clang++")
+endif()
+set(SCORETRACK_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+# Only the modules holding readers, instrumented for coverage (building the whole library with
+# instrumentation would double the build for code no target reaches).
+set(SCORETRACK_FUZZ_LIB_SOURCES
+    src/core/interrupt.cpp src/eval/eval_config.cpp src/eval/ground_truth.cpp src/eval/gt_loader.cpp src/eval/python_json.cpp
+    src/eval/table_stream.cpp src/eval/tracking_results.cpp src/eval/numpy_compat.cpp
+    src/tracking/tracker_config.cpp src/sweep/parameter_grid.cpp
+    src/persist/ois_input.cpp src/persist/camera.cpp src/persist/image_box.cpp src/persist/json_fields.cpp)
+file(GLOB SCORETRACK_FUZZ_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
+list(TRANSFORM SCORETRACK_FUZZ_LIB_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/)
+add_library(scoretrack_fuzz_lib STATIC ${SCORETRACK_FUZZ_LIB_SOURCES} ${SCORETRACK_FUZZ_IO_SOURCES})
+target_include_directories(scoretrack_fuzz_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(scoretrack_fuzz_lib PUBLIC simdjson::simdjson nlohmann_json::nlohmann_json
+                      spdlog::spdlog Eigen3::Eigen Threads::Threads)
+target_compile_options(scoretrack_fuzz_lib PRIVATE -fsanitize=fuzzer-no-link ${SCORETRACK_FUZZ_FLAGS})
+target_link_options(scoretrack_fuzz_lib PUBLIC -fsanitize=address,undefined)
+
+file(GLOB SCORETRACK_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${SCORETRACK_FUZZ_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(fuzz_${name} ${src})
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer ${SCORETRACK_FUZZ_FLAGS})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${name} PRIVATE scoretrack_fuzz_lib)
+endforeach()
