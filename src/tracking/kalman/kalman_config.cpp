@@ -124,7 +124,10 @@ std::array<ClassParams, kNumDetectionClasses> default_class_params() {
 
 KalmanConfig apply_kalman_json(KalmanConfig c, const nlohmann::json& j, const std::string& source) {
   if (!j.is_object()) throw ConfigError(source + ": \"kalman\": expected an object {parameter: value}");
-  for (const auto& [key, v] : j.items()) {
+  for (const auto& item : j.items()) {
+    // Named references, not a structured binding: clang 14 (the fuzz build) cannot capture those.
+    const std::string& key = item.key();
+    const nlohmann::json& v = item.value();
     if (key == "solver") {
       const auto names = solver_names();
       if (!v.is_string() || std::find(names.begin(), names.end(), v.get<std::string>()) == names.end())
