@@ -12,18 +12,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     scoretrack::eval::TableStream stream(path, 1 + size % 97);
     stream.for_each([&](simdjson::ondemand::object& obj, std::size_t index) {
       scoretrack::eval::RecordReader r(obj, path, index);
-      // Each field is optional here, so one missing field does not end the run.
-      const auto attempt = [](auto&& f) {
-        try {
-          f();
-        } catch (const scoretrack::InputError&) {
-        }
+      // Each field is optional here. A lookup that fails for any other reason than a missing key leaves
+      // simdjson's iterator unusable, so the record stops there, as the library's loaders stop (they
+      // throw on the first failed field).
+      const auto present = [&](std::string_view key) {
+        const auto error = obj.find_field_unordered(key).error();
+        if (error == simdjson::NO_SUCH_FIELD) return false;
+        if (error) throw scoretrack::InputError(path.string(), "record", simdjson::error_message(error));
+        return true;
       };
-      attempt([&] { r.string("token"); });
-      attempt([&] { r.integer("timestamp"); });
-      attempt([&] { r.boolean("is_key_frame"); });
-      attempt([&] { r.numbers<3>("translation"); });
-      attempt([&] { r.numbers<4>("rotation"); });
+      if (present("token")) r.string("token");
+      if (present("timestamp")) r.integer("timestamp");
+      if (present("is_key_frame")) r.boolean("is_key_frame");
+      if (present("translation")) r.numbers<3>("translation");
+      if (present("rotation")) r.numbers<4>("rotation");
     });
   });
   return 0;
