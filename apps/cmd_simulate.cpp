@@ -25,10 +25,12 @@ void add_simulate_command(CLI::App& app) {
                   "Output directory (DIR/<version>/*.json, DIR/detections.json, ...)")
       ->required();
   // Unsigned options would take "-1" as 2^64 - 1: the checks refuse negative numbers instead. The largest
-  // official split (train) has 700 scenes; the chosen split's own size is checked by simulate().
-  cmd->add_option("--scenes", options->scenes, "Number of scenes (named from the split's list, in order)")
-      ->check(integer_in<std::size_t>(1, 700))
-      ->capture_default_str();
+  // official split (train) has 700 scenes, --trainval 850; the chosen list's own size is checked by
+  // simulate().
+  auto* scenes =
+      cmd->add_option("--scenes", options->scenes, "Number of scenes (named from the split's list, in order)")
+          ->check(integer_in<std::size_t>(1, 850))
+          ->capture_default_str();
   cmd->add_option("--seed", options->seed, "Random seed; the same seed gives byte-identical files")
       ->check(integer_in<std::uint64_t>(0))
       ->capture_default_str();
@@ -47,6 +49,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--camera-tracks", options->camera_tracks,
                 "Also write OUT/camera_tracks.json: a CenterTrack-like camera tracker's output "
                 "(docs/camera_tracker.md)");
+  cmd->add_flag(
+      "--trainval", options->trainval,
+      "The full v1.0-trainval database: 700 train + 150 val scenes (--scenes N: the first N by "
+      "name), all 12 sensors with sweeps and ego poses; detections and frames_meta.json for val only");
   cmd->add_flag("--ois", *ois,
                 "Instead: write the Object Integrity Score experiment (OUT/ois_frames.json, "
                 "OUT/ois_ground_truth.json) for `persist`");
@@ -56,9 +62,13 @@ void add_simulate_command(CLI::App& app) {
   auto* drift = cmd->add_option("--odometry-drift", ois_options->odometry_drift,
                                 "With --ois: sigma (m) per frame of the odometry's random-walk drift")
                     ->capture_default_str();
-  cmd->callback([options, difficulty, ois, ois_options, noise, drift] {
+  cmd->callback([options, difficulty, ois, ois_options, noise, drift, scenes] {
     if (!*ois && (noise->count() || drift->count()))
       throw ConfigError("simulate: --centroid-noise-scale and --odometry-drift need --ois");
+    if (options->trainval) {
+      if (*ois) throw ConfigError("simulate: --trainval and --ois are different outputs; choose one");
+      if (scenes->count() == 0) options->scenes = 0;  // all 850
+    }
     io::check_output_directory(options->out_dir, "--out");
     if (*ois) {
       persist::validate(*ois_options);
@@ -72,8 +82,10 @@ void add_simulate_command(CLI::App& app) {
     const auto s = sim::simulate(*options);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     spdlog::info(
-        "simulate: {} scenes, {} samples, {} instances, {} annotations, {} detections; {:.1f} MB in {:.2f} s",
-        s.scenes, s.samples, s.instances, s.annotations, s.detections, s.bytes_written / 1e6, seconds);
+        "simulate: {} scenes, {} samples, {} instances, {} annotations, {} detections ({} scenes); {:.1f} MB "
+        "in {:.2f} s",
+        s.scenes, s.samples, s.instances, s.annotations, s.detections, s.detected_scenes,
+        s.bytes_written / 1e6, seconds);
   });
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <thread>
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
@@ -16,6 +17,7 @@
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/eval/eval_config.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/sweep/memory_budget.hpp"
 #include "scoretrack/sweep/per_class_selection.hpp"
 #include "scoretrack/sweep/results_files.hpp"
 #include "scoretrack/sweep/sweep_inputs.hpp"
@@ -27,11 +29,12 @@ namespace {
 struct SweepArgs {
   std::string fuse;
   std::string detections, dataroot, version = "v1.0-trainval", split = "val", config, grid_file,
-                                    metric = "amota", shard = "0/1", out, eval_config;
+                                    metric = "amota", shard = "0/1", out, eval_config, mem;
   std::vector<std::string> grids;
   unsigned jobs = 0;
   std::uint64_t max_configs = 10000;
-  bool per_class = false, ignore_extra = false;
+  bool per_class = false, ignore_extra = false, no_cache = false;
+  std::string cache_dir;
 };
 
 struct MergeArgs {
@@ -64,6 +67,41 @@ std::size_t report_best(const std::vector<sweep::SweepRow>& rows, eval::Metric m
   return order.front();
 }
 
+// Prints what the sweep will need and returns the job count to run with; refuses a --jobs that does not
+// fit in `--mem` or in the memory this machine (or its cgroup) has left.
+unsigned checked_jobs(const SweepArgs& a, const eval::GroundTruth& gt, std::size_t configurations) {
+  std::uint64_t gt_boxes = 0;
+  for (const auto& scene : gt.scenes)
+    for (const auto& s : scene.samples) gt_boxes += s.boxes.size();
+  const auto estimate =
+      sweep::estimate_sweep_memory(std::filesystem::file_size(a.detections), gt.num_samples(), gt_boxes);
+  const bool explicit_jobs = a.jobs != 0;
+  unsigned jobs = explicit_jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  jobs = static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(jobs, configurations)));
+  std::string source = "--mem";
+  std::optional<std::uint64_t> limit;
+  if (!a.mem.empty())
+    limit = sweep::parse_memory_size(a.mem);
+  else
+    limit = sweep::available_memory_bytes(&source);
+  spdlog::info(
+      "sweep: memory needed: {} shared (detections, ground truth) + {} per job = {} for {} jobs{}",
+      sweep::format_bytes(estimate.shared_bytes), sweep::format_bytes(estimate.per_job_bytes),
+      sweep::format_bytes(estimate.total(jobs)), jobs,
+      limit ? concat("; ", sweep::format_bytes(*limit), " available (", source, ")") : std::string());
+  if (!limit || estimate.total(jobs) <= *limit) return jobs;
+  const unsigned fit = std::min(estimate.max_jobs(*limit), jobs);
+  if (fit == 0 || explicit_jobs) {
+    throw ConfigError(concat("sweep: --jobs ", std::to_string(jobs), " needs about ",
+                             sweep::format_bytes(estimate.total(jobs)), " but only ",
+                             sweep::format_bytes(*limit), " are available (", source, "); ",
+                             fit == 0 ? std::string("not even one job fits: use a machine or --mem with more")
+                                      : concat("at most --jobs ", std::to_string(fit), " fits")));
+  }
+  spdlog::warn("sweep: {} jobs would not fit in {}; running {}", jobs, sweep::format_bytes(*limit), fit);
+  return fit;
+}
+
 void run_sweep(const SweepArgs& a) {
   // Everything that can be wrong with the request is checked before data is loaded.
   const auto metric = metric_or_throw(a.metric);
@@ -82,6 +120,9 @@ void run_sweep(const SweepArgs& a) {
   }
   if (a.detections.empty() || a.dataroot.empty())
     throw ConfigError("sweep needs --detections and --dataroot");
+  if (!a.mem.empty()) sweep::parse_memory_size(a.mem);  // a malformed --mem fails before any work
+  if (!std::filesystem::is_regular_file(a.detections))
+    throw InputError(a.detections, "", "detection file does not exist");
   const std::filesystem::path out = a.out;
   auto plan = sweep::plan_sweep(grid, shard, sweep::read_results(out));
   const std::size_t shard_size = plan.todo.size() + plan.done.size();
@@ -97,14 +138,22 @@ void run_sweep(const SweepArgs& a) {
   // Data are loaded only when something needs them (a finished sweep re-run just rewrites the outputs).
   std::optional<sweep::SweepInputs> inputs;
   sweep::SweepData data;
+  unsigned jobs = a.jobs;
   if (!plan.todo.empty() || a.per_class) {
     const auto t0 = std::chrono::steady_clock::now();
-    const sweep::SweepInputRequest request{.detections = a.detections,
-                                           .dataroot = a.dataroot,
-                                           .version = a.version,
-                                           .split = a.split,
-                                           .eval_config = a.eval_config,
-                                           .camera = a.fuse};
+    const sweep::SweepInputRequest request{
+        .detections = a.detections,
+        .dataroot = a.dataroot,
+        .version = a.version,
+        .split = a.split,
+        .eval_config = a.eval_config,
+        .camera = a.fuse,
+        .gt_cache = {.enabled = !a.no_cache,
+                     .dir = a.cache_dir,
+                     .min_table_bytes = a.cache_dir.empty() ? 32ull << 20 : 0},
+        .on_ground_truth = [&](const eval::GroundTruth& gt) {
+          jobs = checked_jobs(a, gt, std::max<std::size_t>(1, plan.todo.size()));
+        }};
     inputs = sweep::load_sweep_inputs(request);
     data = inputs->data();
     const auto& ds = inputs->detections.stats();
@@ -131,7 +180,7 @@ void run_sweep(const SweepArgs& a) {
   const auto run_start = std::chrono::steady_clock::now();
   auto last_log = run_start;
   sweep::SweepRunOptions options;
-  options.jobs = a.jobs;
+  options.jobs = jobs;
   options.progress = [&](std::size_t done, std::size_t total) {
     if (terminal) return bar.update(done, total);
     const auto now = std::chrono::steady_clock::now();
@@ -230,6 +279,9 @@ void add_sweep_command(CLI::App& app) {
                   "Grid JSON {name: \"a:b:s\" | [values]} (before --grid axes)");
   cmd->add_option("--jobs", args->jobs, "Configurations evaluated in parallel (0 = hardware threads)")
       ->check(integer_in<unsigned>(0));
+  cmd->add_option("--mem", args->mem,
+                  "Memory limit of this process, e.g. a cluster node's (6G, 6000M; plain numbers are MB as "
+                  "in Slurm); default: what the machine and its cgroup have available");
   cmd->add_option("--metric", args->metric, "Ranking metric")->capture_default_str();
   cmd->add_flag("--per-class", args->per_class, "Choose parameters per class and evaluate their combination");
   cmd->add_flag("--ignore-extra-samples", args->ignore_extra,
@@ -238,6 +290,8 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--max-configs", args->max_configs, "Refuse larger grids")
       ->check(integer_in<std::uint64_t>(1))
       ->capture_default_str();
+  cmd->add_flag("--no-cache", args->no_cache, "Read the tables even if the ground-truth cache has them");
+  cmd->add_option("--cache-dir", args->cache_dir, "Ground-truth cache folder (as eval --cache-dir)");
   cmd->add_option("--eval-config", args->eval_config, "Evaluation config JSON (default tracking_nips_2019)");
   cmd->add_option("--out", args->out,
                   "Sweep directory (results.csv, results.jsonl, best.json; resumed if present)");

@@ -6,8 +6,11 @@
 #   VERSION   database version folder (default v1.0-trainval)
 #   RESULTS   tracking submission to evaluate (default: `scoretrack track --config centerpoint` on the
 #             simulated detections, cached next to them as tracks-centerpoint.json)
-# Prints wall seconds, CPU seconds and peak RSS of the whole command. Targets: <= 10 s, <= 1 GB; with
-# --extra-metrics (HOTA, IDF1) at most +50 %.
+# Prints wall seconds, CPU seconds and peak RSS of the whole command: with the tables read (--no-cache,
+# both motmetrics rules), then with a fresh ground-truth cache (tables read, entry written) and a second
+# submission (cbmot-score tracks) served from that cache. Targets: <= 10 s, <= 1 GB at val scale (with
+# --extra-metrics (HOTA, IDF1) at most +50 %); on the `simulate --trainval` database <= 15 s, <= 2 GB,
+# and <= 3 s from the cache.
 set -euo pipefail
 source "$(dirname "$0")/bench_common.sh"
 bench_build
@@ -30,11 +33,25 @@ cat "$results" "$data/$version"/*.json >/dev/null # warm the page cache
 for run in "1.4" "1.1" "1.4 --extra-metrics"; do
   read -r compat extra <<<"$run"
   /usr/bin/time -v "$bin" eval --results "$results" --dataroot "$data" --version "$version" --split val \
-    --output-dir "$out/metrics" --motmetrics-compat "$compat" ${extra:+"$extra"} >"$out/table.txt" 2>"$out/time.txt" ||
+    --output-dir "$out/metrics" --motmetrics-compat "$compat" --no-cache ${extra:+"$extra"} >"$out/table.txt" 2>"$out/time.txt" ||
     { cat "$out/time.txt"; exit 1; }
   amota=$(grep "^AMOTA" "$out/table.txt" | cut -f2)
   hota=$(awk -F'\t' '$1 ~ /^mean/ { print " HOTA " $2 " IDF1 " $10 }' "$out/table.txt")
   awk -v c="$run" -v w="$(wall_seconds "$out/time.txt")" -v cpu="$(cpu_seconds "$out/time.txt")" \
     -v rss="$(peak_rss_kb "$out/time.txt")" -v a="$amota" -v h="$hota" \
     'BEGIN { printf "eval --motmetrics-compat %s: %6.2f s wall, %6.2f s CPU, %6.0f MB peak RSS (AMOTA %s%s)\n", c, w, cpu, rss / 1024, a, h }'
+done
+second=$data/tracks-cbmot-score.json
+if [[ ! -f $second ]]; then
+  echo "tracking the simulated detections (cbmot-score preset) ..."
+  "$bin" -q track --detections "$data/detections.json" --frames "$data/frames_meta.json" \
+    --config "$root/configs/cbmot-score.json" --output "$second"
+fi
+for run in "cold cache:$results" "warm cache, another submission:$second"; do
+  /usr/bin/time -v "$bin" eval --results "${run#*:}" --dataroot "$data" --version "$version" --split val \
+    --output-dir "$out/metrics" --cache-dir "$out/cache" >"$out/table.txt" 2>"$out/time.txt" ||
+    { cat "$out/time.txt"; exit 1; }
+  awk -v c="${run%%:*}" -v w="$(wall_seconds "$out/time.txt")" -v cpu="$(cpu_seconds "$out/time.txt")" \
+    -v rss="$(peak_rss_kb "$out/time.txt")" -v a="$(grep "^AMOTA" "$out/table.txt" | cut -f2)" \
+    'BEGIN { printf "eval, %s: %6.2f s wall, %6.2f s CPU, %6.0f MB peak RSS (AMOTA %s)\n", c, w, cpu, rss / 1024, a }'
 done

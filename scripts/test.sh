@@ -25,3 +25,7 @@ PYTHONPATH=$py_build/site SCORETRACK_BINARY=$py_build/scoretrack \
   "$PYTHON" -m pytest -q -p no:cacheprovider "$root/tests/python"
 # A short run of every fuzz target (about 30 s each, two at a time).
 "$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-30}"
+
+# Sweeps on real schedulers: GNU parallel and a one-node Slurm cluster (installed if missing).
+SCORETRACK="${BUILD_DIR:-$root/build-test}/scoretrack" "$root/scripts/test_parallel.sh"
+SCORETRACK="${BUILD_DIR:-$root/build-test}/scoretrack" "$root/scripts/test_slurm.sh"

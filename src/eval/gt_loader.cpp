@@ -172,10 +172,10 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
   // sample_data: the LIDAR_TOP key frame of each split sample (the last one in table order wins, as in
   // the devkit's sample['data'] index).
   std::unordered_map<std::string, std::string> pose_of_sample;
+  std::string st;  // reused: the big tables' tokens are looked up without an allocation per record
   for_each_record(table("sample_data"), [&](RecordReader& r, std::size_t) {
-    const std::string_view sample_token = r.string("sample_token");
-    if (!gt.find(std::string(sample_token))) return;
-    const std::string st(sample_token);
+    st.assign(r.string("sample_token"));
+    if (!gt.find(st)) return;
     if (!r.boolean("is_key_frame")) return;
     if (!lidar_calibrations.count(std::string(r.string("calibrated_sensor_token")))) return;
     pose_of_sample[st] = std::string(r.string("ego_pose_token"));
@@ -183,12 +183,13 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
   std::unordered_map<std::string, Vec3> poses;
   for (const auto& [sample, pose] : pose_of_sample) poses.emplace(pose, Vec3{});
   std::unordered_set<std::string> found_poses;
+  std::string pose_token;
   for_each_record(table("ego_pose"), [&](RecordReader& r, std::size_t) {
-    const std::string token(r.string("token"));
-    const auto it = poses.find(token);
+    pose_token.assign(r.string("token"));
+    const auto it = poses.find(pose_token);
     if (it == poses.end()) return;
     it->second = r.numbers<3>("translation");
-    found_poses.insert(token);
+    found_poses.insert(pose_token);
   });
   for (auto& scene : gt.scenes) {
     for (auto& s : scene.samples) {
@@ -235,8 +236,8 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
   // sample_annotation: GT boxes and racks of the split's samples, in table order.
   const std::size_t annotations =
       for_each_record(table("sample_annotation"), [&](RecordReader& r, std::size_t) {
-        const std::string sample_token(r.string("sample_token"));
-        const auto ref = gt.find(sample_token);
+        st.assign(r.string("sample_token"));
+        const auto ref = gt.find(st);
         if (!ref) return;
         const std::string instance(r.string("instance_token"));
         const auto it = instances.find(instance);

@@ -20,7 +20,8 @@ MotmetricsCompat parse_motmetrics_compat(std::string_view text, std::string_view
 
 PreparedEvaluation prepare_evaluation(const GtLoadRequest& request, const EvalConfig& cfg,
                                       const std::function<TrackingResults()>& read_results,
-                                      const std::string& source, unsigned threads, bool keep_for_events) {
+                                      const std::string& source, unsigned threads, bool keep_for_events,
+                                      const GtCacheOptions* cache) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const auto since = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
@@ -28,7 +29,14 @@ PreparedEvaluation prepare_evaluation(const GtLoadRequest& request, const EvalCo
   auto results_future = std::async(std::launch::async, read_results);
   GroundTruth gt;
   try {
-    gt = load_ground_truth(request);
+    if (cache) {
+      GtCacheOutcome outcome;
+      gt = load_ground_truth_cached(request, *cache, &outcome);
+      if (outcome.hit) spdlog::info("ground truth read from the cache {}", outcome.entry.string());
+      if (outcome.written) spdlog::info("ground truth cached in {}", outcome.entry.string());
+    } else {
+      gt = load_ground_truth(request);
+    }
   } catch (...) {
     if (results_future.valid()) results_future.wait();
     throw;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 
 #include "scoretrack/core/error.hpp"
@@ -125,12 +126,22 @@ std::size_t TableStream::for_each(const RecordFn& fn) {
         break;
       case State::in_record:
         if (in_string) {
-          if (escaped)
+          if (escaped) {
             escaped = false;
-          else if (c == '\\')
+          } else if (c == '\\') {
             escaped = true;
-          else if (c == '"')
+          } else if (c == '"') {
             in_string = false;
+          } else {
+            // Most of a record is inside strings (tokens, names): jump to the next quote or backslash.
+            const char* p = buf.data() + pos;
+            const char* end = buf.data() + buf.size();
+            const void* q = std::memchr(p, '"', static_cast<std::size_t>(end - p));
+            const char* stop = q ? static_cast<const char*>(q) : end;
+            const void* b = std::memchr(p, '\\', static_cast<std::size_t>(stop - p));
+            pos = static_cast<std::size_t>((b ? static_cast<const char*>(b) : stop) - buf.data());
+            break;
+          }
         } else if (c == '"') {
           in_string = true;
         } else if (c == '{' || c == '[') {

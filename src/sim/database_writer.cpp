@@ -3,6 +3,7 @@
 #include <array>
 #include <string_view>
 
+#include "scoretrack/core/error.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/sim/categories.hpp"
 #include "scoretrack/sim/portable_math.hpp"
@@ -41,8 +42,11 @@ void z_rotation(io::JsonWriter& j, double yaw) {
 }  // namespace
 
 DatabaseWriter::DatabaseWriter(const std::filesystem::path& dataroot, const std::string& version,
-                               const TokenFactory& tokens)
-    : dataroot_(dataroot), table_dir_(dataroot / version), tokens_(tokens) {
+                               const TokenFactory& tokens, bool full_sensor_set)
+    : dataroot_(dataroot),
+      table_dir_(dataroot / version),
+      tokens_(tokens),
+      full_sensor_set_(full_sensor_set) {
   std::filesystem::create_directories(table_dir_);
   std::filesystem::create_directories(dataroot_ / "maps");
   for (const auto table : kTables) {
@@ -68,7 +72,7 @@ StreamedJsonFile& DatabaseWriter::open(const std::string& table) {
 }
 
 void DatabaseWriter::add_scene(const SceneInfo& scene, const std::string& log_token,
-                               const std::string& logfile, const SceneWorld& world) {
+                               const std::string& logfile, const SceneWorld& world, Rng* sensor_rng) {
   const std::size_t s = scene.index;
   const std::size_t n = world.timestamps_us.size();
   const auto tok = [&](TokenKind kind, std::size_t index) { return tokens_.make(kind, s, index); };
@@ -87,7 +91,10 @@ void DatabaseWriter::add_scene(const SceneInfo& scene, const std::string& log_to
     j.raw(", \"name\": ").string(scene.name);
     j.raw(", \"description\": ").string(scene.description).raw('}');
   }
-  {
+  if (full_sensor_set_) {
+    if (!sensor_rng) throw Error("DatabaseWriter: the full sensor set needs a random stream");
+    add_sensor_records(scene, logfile, world, *sensor_rng);
+  } else {
     auto& j = calibrated_sensor_->element();
     j.raw("{\"token\": ").string(calibration);
     j.raw(", \"sensor_token\": ").string(lidar_sensor);
@@ -108,6 +115,7 @@ void DatabaseWriter::add_scene(const SceneInfo& scene, const std::string& log_to
       j.raw(", \"next\": ").string(sample_tok(k + 1));
       j.raw(", \"scene_token\": ").string(tok(TokenKind::scene, 0)).raw('}');
     }
+    if (full_sensor_set_) continue;  // sample_data and ego poses came with the sensor records
     {
       auto& j = ego_pose_->element();
       j.raw("{\"token\": ").string(pose).raw(", \"timestamp\": ").integer(ts);

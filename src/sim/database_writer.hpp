@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "scoretrack/sim/random.hpp"
 #include "scoretrack/sim/tokens.hpp"
 #include "scoretrack/sim/world.hpp"
 #include "streamed_json_file.hpp"
@@ -30,15 +31,18 @@ struct SceneInfo {
 
 class DatabaseWriter {
  public:
+  // full_sensor_set: every sensor of the car with its own calibration, sweeps and ego poses
+  // (simulate --trainval); otherwise one LIDAR_TOP key frame per sample.
   DatabaseWriter(const std::filesystem::path& dataroot, const std::string& version,
-                 const TokenFactory& tokens);
+                 const TokenFactory& tokens, bool full_sensor_set = false);
   DatabaseWriter(const DatabaseWriter&) = delete;
   DatabaseWriter& operator=(const DatabaseWriter&) = delete;
   ~DatabaseWriter();
 
   // Writes the scene and its samples, sample_data, ego poses, calibration, instances and annotations.
+  // `sensor_rng` drives the sensor clocks of the full sensor set (unused otherwise).
   void add_scene(const SceneInfo& scene, const std::string& log_token, const std::string& logfile,
-                 const SceneWorld& world);
+                 const SceneWorld& world, Rng* sensor_rng = nullptr);
   // Writes the remaining tables and commits every file.
   void finish(const std::vector<LogInfo>& logs);
 
@@ -48,6 +52,9 @@ class DatabaseWriter {
 
  private:
   StreamedJsonFile& open(const std::string& table);
+  // The calibrations, sample_data and ego poses of all twelve sensors of one scene.
+  void add_sensor_records(const SceneInfo& scene, const std::string& logfile, const SceneWorld& world,
+                          Rng& rng);
 
   std::filesystem::path dataroot_;
   std::filesystem::path table_dir_;
@@ -57,6 +64,7 @@ class DatabaseWriter {
       *annotation_;
   std::size_t instances_ = 0, annotations_ = 0;
   std::uint64_t extra_bytes_ = 0;
+  bool full_sensor_set_ = false;
 };
 
 }  // namespace scoretrack::sim

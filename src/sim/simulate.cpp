@@ -2,9 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "camera_tracks_file_writer.hpp"
@@ -19,6 +21,7 @@
 #include "scoretrack/sim/detector.hpp"
 #include "scoretrack/sim/tokens.hpp"
 #include "scoretrack/sim/world.hpp"
+#include "trainval.hpp"
 
 namespace scoretrack::sim {
 namespace {
@@ -116,16 +119,28 @@ void validate(const SimulateOptions& o, const std::vector<std::string>& names) {
 
 }  // namespace
 
-SimulateSummary simulate(const SimulateOptions& o) {
-  const auto names = io::official_split_scenes(o.split);
+SimulateSummary simulate(const SimulateOptions& options) {
+  SimulateOptions o = options;
+  std::optional<std::vector<std::string>> names;
+  std::unordered_set<std::string> detected;  // trainval: scenes that get detections
+  ModelParams params = model_params(o.difficulty);
+  if (o.trainval) {
+    names = trainval_scenes();
+    const auto val = io::official_split_scenes("val");
+    detected.insert(val->begin(), val->end());
+    if (o.scenes == 0) o.scenes = names->size();
+    o.split = "train";  // only for the version check: any trainval split
+    params.world = trainval_world(params.world);
+  } else {
+    names = io::official_split_scenes(o.split);
+  }
   if (!names) throw ConfigError("simulate: '" + excerpt(o.split) + "' is not an official nuScenes split");
   validate(o, *names);
-  const ModelParams params = model_params(o.difficulty);
   const TokenFactory tokens(o.seed);
   const Rng root(o.seed);
 
   std::filesystem::create_directories(o.out_dir);
-  DatabaseWriter db(o.out_dir, o.version, tokens);
+  DatabaseWriter db(o.out_dir, o.version, tokens, o.trainval);
   DetectionFileWriter detections(o.out_dir / "detections.json");
   FramesMetaWriter frames(o.out_dir / "frames_meta.json");
   std::optional<CameraTracksFileWriter> camera;
@@ -159,7 +174,13 @@ SimulateSummary simulate(const SimulateOptions& o) {
     ++scenes_in_log;
 
     SceneInfo info{s, (*names)[s], describe(world), logs.size() - 1};
-    db.add_scene(info, log.token, log.logfile, world);
+    Rng sensor_rng = scene_rng.fork(3);
+    db.add_scene(info, log.token, log.logfile, world, &sensor_rng);
+    if (o.trainval && !detected.count(info.name)) {  // train scenes: tables only, as users have them
+      summary.samples += world.timestamps_us.size();
+      ++summary.scenes;
+      continue;
+    }
 
     DetectorModel detector(params.detector, world, scene_rng.fork(2));
     std::optional<CameraTrackerModel> camera_tracker;
@@ -179,6 +200,7 @@ SimulateSummary simulate(const SimulateOptions& o) {
     }
     summary.samples += world.timestamps_us.size();
     ++summary.scenes;
+    ++summary.detected_scenes;
     spdlog::debug("simulate: {} ({} objects)", info.name, world.agents.size());
   }
   db.finish(logs);

@@ -20,9 +20,9 @@ std::vector<SweepRow> read_results(const std::filesystem::path& dir) {
   std::string line;
   for (std::size_t n = 1; std::getline(in, line); ++n) {
     if (line.empty()) continue;
-    nlohmann::json j;
+    nlohmann::ordered_json j;  // ordered: the parameter columns keep the grid's axis order
     try {
-      j = nlohmann::json::parse(line);
+      j = nlohmann::ordered_json::parse(line);
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(path.string(), "line " + std::to_string(n),
                        "malformed JSON at column " + std::to_string(e.byte));

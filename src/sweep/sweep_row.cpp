@@ -120,6 +120,15 @@ SweepRow row_from_json(const nlohmann::json& j, const std::string& source, const
   return row;
 }
 
+SweepRow row_from_json(const nlohmann::ordered_json& j, const std::string& source, const std::string& place) {
+  SweepRow row = row_from_json(nlohmann::json(j), source, place);
+  // The parameters in the order they were written (the grid's axis order), which the CSV columns follow.
+  row.params.clear();
+  for (const auto& [name, v] : j.at("params").items())
+    row.params.emplace_back(name, text_value(nlohmann::json(v)));
+  return row;
+}
+
 std::string csv_header(const std::vector<std::string>& param_names) {
   std::string s = "index";
   for (const auto& p : param_names) s += "," + p;

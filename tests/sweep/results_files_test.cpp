@@ -43,6 +43,21 @@ TEST(ResultsFiles, RowsRoundTripThroughJsonlIncludingNaN) {
   EXPECT_NE(csv.find("\n1,0.1,mul,nan,"), std::string::npos) << csv;
 }
 
+TEST(ResultsFiles, ReadingKeepsTheParameterOrderSoAMergeWritesTheSameColumns) {
+  const auto dir = testing::fresh_dir("param-order");
+  SweepRow r = row(0, 0.1, 0.5);
+  r.params = {{"score_update", "max"}, {"decay", "0.1"}, {"activation_threshold", "0"}};
+  write_results(dir, {r});
+  const auto back = read_results(dir);
+  ASSERT_EQ(back.size(), 1u);
+  ASSERT_EQ(back[0].params.size(), 3u);
+  EXPECT_EQ(back[0].params[0].first, "score_update");
+  EXPECT_EQ(back[0].params[2].first, "activation_threshold");
+  const auto again = testing::fresh_dir("param-order-again");
+  write_results(again, back);
+  EXPECT_EQ(testing::read_bytes(again / kResultsCsv), testing::read_bytes(dir / kResultsCsv));
+}
+
 TEST(ResultsFiles, MissingFileIsNoRowsAndBrokenLinesAreErrors) {
   const auto dir = testing::fresh_dir("broken");
   EXPECT_TRUE(read_results(dir).empty());

@@ -11,6 +11,7 @@
 
 #include "scoretrack/eval/evaluate.hpp"
 #include "scoretrack/eval/extra_metrics.hpp"
+#include "scoretrack/eval/gt_cache.hpp"
 
 namespace scoretrack::eval {
 
@@ -26,13 +27,14 @@ struct PreparedEvaluation {
   GroundTruth gt;  // kept only with keep_for_events (with the id names in `scenes`), for eval --events
 };
 
-// Loads the ground truth of `request` while `read_results` (a file reader or an in-memory conversion)
-// runs on a second thread, checks the results against it (validate_tracking_results, errors naming
-// `source`) and builds the tracks on `threads` threads (0 = all cores).
+// Loads the ground truth of `request` (through the ground-truth cache when `cache` is given) while
+// `read_results` (a file reader or an in-memory conversion) runs on a second thread, checks the results
+// against it (validate_tracking_results, errors naming `source`) and builds the tracks on `threads`
+// threads (0 = all cores).
 PreparedEvaluation prepare_evaluation(const GtLoadRequest& request, const EvalConfig& cfg,
                                       const std::function<TrackingResults()>& read_results,
                                       const std::string& source, unsigned threads = 0,
-                                      bool keep_for_events = false);
+                                      bool keep_for_events = false, const GtCacheOptions* cache = nullptr);
 
 struct EvaluationOutput {
   EvalResult result;

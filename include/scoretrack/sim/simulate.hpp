@@ -22,10 +22,15 @@ struct SimulateOptions {
   // Also write DIR/camera_tracks.json (a CenterTrack-like camera tracker, camera_tracker.hpp). Its random
   // streams are forks of their own: the other files are the same with or without it.
   bool camera_tracks = false;
+  // The full v1.0-trainval database: the 700 train + 150 val scenes (in name order; `scenes`, if not 0,
+  // takes the first ones), every sensor of the car with sweeps and ego poses, detections and frames
+  // only for the val scenes. `split` is ignored.
+  bool trainval = false;
 };
 
 struct SimulateSummary {
   std::size_t scenes = 0, samples = 0, instances = 0, annotations = 0, detections = 0, camera_boxes = 0;
+  std::size_t detected_scenes = 0;  // scenes with detections (the val scenes with --trainval)
   std::uint64_t bytes_written = 0;
 };
 

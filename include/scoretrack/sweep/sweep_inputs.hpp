@@ -3,11 +3,13 @@
 // config. The frame order is the ground truth's (scenes in split order, samples along `next`), so the
 // tracker output always covers exactly the samples the evaluation expects.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "scoretrack/eval/eval_config.hpp"
 #include "scoretrack/eval/ground_truth.hpp"
+#include "scoretrack/eval/gt_cache.hpp"
 #include "scoretrack/sweep/config_evaluation.hpp"
 #include "scoretrack/sweep/detection_store.hpp"
 
@@ -20,6 +22,9 @@ struct SweepInputRequest {
   std::string split = "val";
   std::filesystem::path eval_config;  // empty = tracking_nips_2019
   std::filesystem::path camera;       // second source for configs with a fusion stage (optional)
+  eval::GtCacheOptions gt_cache;
+  // Called with the ground truth before the (much larger) detections are read, e.g. to check memory.
+  std::function<void(const eval::GroundTruth&)> on_ground_truth;
 };
 
 struct SweepInputs {

@@ -36,6 +36,8 @@ std::string config_key(const nlohmann::json& config);
 std::string to_jsonl_line(const SweepRow& row);
 // Throws InputError naming `source` and `place` for a line that is not a sweep row.
 SweepRow row_from_json(const nlohmann::json& j, const std::string& source, const std::string& place);
+// The same, keeping the parameters in their written order (a plain json object sorts them by name).
+SweepRow row_from_json(const nlohmann::ordered_json& j, const std::string& source, const std::string& place);
 
 // CSV: index, one column per parameter name in `param_names`, the 17 metrics, amota.<class>,
 // mota.<class>. Numbers in shortest round-trip form; NaN as "nan".

@@ -1,0 +1,19 @@
+#pragma once
+// What `simulate --trainval` changes: the scene list (the official train and val splits) and the world's
+// object counts, set so that the tables have the record counts of the real v1.0-trainval.
+#include <string>
+#include <vector>
+
+#include "scoretrack/sim/model_params.hpp"
+
+namespace scoretrack::sim {
+
+// The 850 scene names of train and val, in name order (as the real scene table).
+std::vector<std::string> trainval_scenes();
+
+// nuScenes v1.0-trainval has 75.7 instances per scene and 18.1 annotations per instance; scenes of the
+// default world have fewer, longer-lived objects. This world has more objects and a shorter annotation
+// range, so that instance and annotation counts match the real tables (docs/simulator.md).
+WorldParams trainval_world(WorldParams world);
+
+}  // namespace scoretrack::sim
