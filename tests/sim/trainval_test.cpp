@@ -170,7 +170,8 @@ TEST_F(Trainval, DetectionsAndFramesCoverExactlyTheValScenes) {
   for (const auto& [token, boxes] : det["results"].items()) detected.insert(token);
   EXPECT_EQ(detected, val_samples);
   std::set<std::string> framed;
-  for (const auto& f : read_json(*dir_ / "frames_meta.json")["frames"]) framed.insert(f["token"]);
+  const auto frames = read_json(*dir_ / "frames_meta.json");
+  for (const auto& f : frames["frames"]) framed.insert(f["token"]);
   EXPECT_EQ(framed, val_samples);
 }
 

@@ -25,7 +25,9 @@ const SweepInputs& inputs() {
                                                    .dataroot = simulated_data(),
                                                    .version = "v1.0-trainval",
                                                    .split = "val",
-                                                   .eval_config = {}});
+                                                   .eval_config = {},
+                                                   .gt_cache = {},
+                                                   .on_ground_truth = nullptr});
   return in;
 }
 

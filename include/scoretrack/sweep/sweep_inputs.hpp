@@ -22,9 +22,9 @@ struct SweepInputRequest {
   std::string split = "val";
   std::filesystem::path eval_config;  // empty = tracking_nips_2019
   std::filesystem::path camera;       // second source for configs with a fusion stage (optional)
-  eval::GtCacheOptions gt_cache;
+  eval::GtCacheOptions gt_cache = {};
   // Called with the ground truth before the (much larger) detections are read, e.g. to check memory.
-  std::function<void(const eval::GroundTruth&)> on_ground_truth;
+  std::function<void(const eval::GroundTruth&)> on_ground_truth = nullptr;
 };
 
 struct SweepInputs {
