@@ -26,6 +26,7 @@ const SweepInputs& inputs() {
                                                    .version = "v1.0-trainval",
                                                    .split = "val",
                                                    .eval_config = {},
+                                                   .camera = {},
                                                    .gt_cache = {},
                                                    .on_ground_truth = nullptr});
   return in;
