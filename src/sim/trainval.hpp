@@ -13,7 +13,7 @@ std::vector<std::string> trainval_scenes();
 
 // nuScenes v1.0-trainval has 75.7 instances per scene and 18.1 annotations per instance; scenes of the
 // default world have fewer, longer-lived objects. This world has more objects and a shorter annotation
-// range, so that instance and annotation counts match the real tables (docs/simulator.md).
+// range, so that instance and annotation counts match the real tables (docs/trainval.md).
 WorldParams trainval_world(WorldParams world);
 
 }  // namespace scoretrack::sim
