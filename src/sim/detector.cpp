@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "scoretrack/sim/bev_overlap.hpp"
 #include "scoretrack/sim/portable_math.hpp"
 
 namespace scoretrack::sim {
@@ -76,6 +77,8 @@ DetectorModel::DetectorModel(const DetectorParams& params, const SceneWorld& wor
     t.yaw_noise = t.rng.normal();
     t.vx_noise = t.rng.normal();
     t.vy_noise = t.rng.normal();
+    t.score_noise = t.rng.normal();
+    t.detect_noise = t.rng.normal();
   }
   Rng ph = rng.fork(0xFA4705);
   const auto n = ph.poisson(p_.phantoms_per_scene);
@@ -89,7 +92,11 @@ DetectorModel::DetectorModel(const DetectorParams& params, const SceneWorld& wor
                                       : ObjectClass::traffic_cone;
     const SizeModel m = category_size(typical_category(cls));
     const double x = world.ego[k].x + r * pmath::cos(a), y = world.ego[k].y + r * pmath::sin(a);
-    phantoms_.push_back({{x, y, m.mean[2] / 2}, m.mean, ph.uniform(-kPi, kPi), cls, ph.normal(-0.3, 0.8)});
+    phantoms_.push_back({{x, y, m.mean[2] / 2},
+                         m.mean,
+                         ph.uniform(-kPi, kPi),
+                         cls,
+                         ph.normal(p_.phantom_score_logit_mean, 0.8)});
   }
 }
 
@@ -109,7 +116,11 @@ void DetectorModel::detect_object(std::size_t i, std::size_t k, std::vector<Dete
   t.yaw_noise = ar1(t.yaw_noise, t.rng);
   t.vx_noise = ar1(t.vx_noise, t.rng);
   t.vy_noise = ar1(t.vy_noise, t.rng);
-  const double draw = t.rng.uniform();
+  const double rho = p_.score_correlation;
+  t.score_noise = rho * t.score_noise + std::sqrt(1.0 - rho * rho) * t.rng.normal();
+  const double rd = p_.detection_correlation;
+  t.detect_noise = rd * t.detect_noise + std::sqrt(1.0 - rd * rd) * t.rng.normal();
+  const double draw = pmath::sigmoid(1.702 * t.detect_noise);
 
   const DetectorView view = detector_view(agent.category);
   if (!view.seen_as) return;
@@ -129,7 +140,7 @@ void DetectorModel::detect_object(std::size_t i, std::size_t k, std::vector<Dete
 
   const double z = pmath::logit(std::clamp(p, 0.02, 0.98));
   const double score =
-      pmath::sigmoid(p_.score_bias + p_.score_slope * z + cp.score_offset + p_.score_sigma * t.rng.normal());
+      pmath::sigmoid(p_.score_bias + p_.score_slope * z + cp.score_offset + p_.score_sigma * t.score_noise);
   if (score < p_.score_threshold) return;
 
   const double s = p_.noise_scale;
@@ -280,10 +291,32 @@ std::vector<Detection> DetectorModel::detect(std::size_t k, std::size_t max_boxe
   const auto by_score = [&](std::uint32_t a, std::uint32_t b) {
     return candidates[a].score > candidates[b].score || (candidates[a].score == candidates[b].score && a < b);
   };
+  const auto rect = [&](std::uint32_t i) {
+    const Detection& d = candidates[i];
+    return BevRect{{d.translation[0], d.translation[1]}, d.size[0], d.size[1], d.yaw};
+  };
   std::size_t total = 0;
   for (auto& h : heads) {
     std::sort(h.begin(), h.end(), by_score);
-    if (h.size() > p_.max_per_head) h.resize(p_.max_per_head);
+    // CenterPoint's post-processing: rotated BEV NMS inside a head (across its classes), then the
+    // per-head box limit. Side lobes and duplicates overlapping a better box are suppressed.
+    std::vector<std::uint32_t> kept;
+    std::vector<BevRect> kept_rects;
+    for (const auto i : h) {
+      if (kept.size() == p_.max_per_head) break;
+      const BevRect r = rect(i);
+      bool suppressed = false;
+      for (const auto& k : kept_rects) {
+        if (bev_iou(r, k) > p_.nms_iou_threshold) {
+          suppressed = true;
+          break;
+        }
+      }
+      if (suppressed) continue;
+      kept.push_back(i);
+      kept_rects.push_back(r);
+    }
+    h = std::move(kept);
     total += h.size();
   }
   std::vector<char> keep(candidates.size(), 1);

@@ -112,17 +112,19 @@ DetectorParams nuscenes_detector() {
   auto& p = d.per_class;
   // max_recall, range50, range_width, centre s0, s/m, yaw s0, s/m, flip, score offset, confusion, into, fp
   // weight
-  p[class_index(C::car)] = {0.95, 70, 10, 0.10, 0.006, 0.03, 0.002, 0.02, 0.4, 0.03, C::truck, 1.0};
-  p[class_index(C::truck)] = {0.85, 65, 10, 0.20, 0.008, 0.04, 0.002, 0.03, 0.0, 0.08, C::car, 0.7};
+  p[class_index(C::car)] = {0.975, 70, 10, 0.055, 0.0033, 0.03, 0.002, 0.02, 0.4, 0.03, C::truck, 1.0};
+  p[class_index(C::truck)] = {0.90, 65, 10, 0.12, 0.0048, 0.04, 0.002, 0.03, 0.0, 0.08, C::car, 0.7};
   p[class_index(C::construction_vehicle)] = {0.65,  55,   10,   0.25, 0.008,    0.06,
                                              0.003, 0.05, -0.5, 0.12, C::truck, 0.3};
-  p[class_index(C::bus)] = {0.90, 70, 10, 0.25, 0.008, 0.03, 0.002, 0.02, 0.2, 0.05, C::truck, 0.5};
-  p[class_index(C::trailer)] = {0.70, 55, 10, 0.35, 0.010, 0.06, 0.003, 0.05, -0.4, 0.08, C::truck, 0.5};
+  p[class_index(C::bus)] = {0.95, 70, 10, 0.125, 0.004, 0.03, 0.002, 0.02, 0.2, 0.05, C::truck, 0.5};
+  p[class_index(C::trailer)] = {0.80, 55, 10, 0.21, 0.006, 0.06, 0.003, 0.05, -0.4, 0.08, C::truck, 0.5};
   p[class_index(C::barrier)] = {0.88, 50, 8, 0.06, 0.004, 0.08, 0.002, 0.15, 0.0, 0.0, std::nullopt, 1.0};
-  p[class_index(C::motorcycle)] = {0.85, 55, 8, 0.08, 0.005, 0.10, 0.003, 0.05, 0.0, 0.06, C::bicycle, 0.5};
-  p[class_index(C::bicycle)] = {0.80, 50, 8, 0.08, 0.005, 0.10, 0.003, 0.05, -0.2, 0.08, C::motorcycle, 0.5};
-  p[class_index(C::pedestrian)] = {0.93, 55, 8, 0.07, 0.004, 0.35, 0.005, 0.10, 0.2, 0.0, std::nullopt, 0.6};
-  p[class_index(C::traffic_cone)] = {0.88, 45, 8, 0.06, 0.004, 1.50, 0.0, 0.0, 0.0, 0.0, std::nullopt, 0.4};
+  p[class_index(C::motorcycle)] = {0.90, 55, 8, 0.056, 0.0035, 0.10, 0.003, 0.05, 0.0, 0.06, C::bicycle, 0.5};
+  p[class_index(C::bicycle)] = {0.85,  50,   8,    0.044, 0.00275,       0.10,
+                                0.003, 0.05, -0.2, 0.08,  C::motorcycle, 0.5};
+  p[class_index(C::pedestrian)] = {0.96,  55,   8,   0.045, 0.0026,       0.35,
+                                   0.005, 0.10, 0.2, 0.0,   std::nullopt, 0.6};
+  p[class_index(C::traffic_cone)] = {0.88, 45, 8, 0.054, 0.0036, 1.50, 0.0, 0.0, 0.0, 0.0, std::nullopt, 0.4};
   return d;
 }
 

@@ -46,9 +46,9 @@ TEST_P(CommandLineRange, IsRefusedOnOneLineNamingTheAllowedRange) {
 INSTANTIATE_TEST_SUITE_P(
     Cli, CommandLineRange,
     ::testing::Values(
-        RangeCase{"simulate --scenes 0", "--scenes: expected an integer from 1 to 700, got '0'"},
-        RangeCase{"simulate --scenes 2.5", "--scenes: expected an integer from 1 to 700, got '2.5'"},
-        RangeCase{"simulate --scenes -1", "--scenes: expected an integer from 1 to 700, got '-1'"},
+        RangeCase{"simulate --scenes 0", "--scenes: expected an integer from 1 to 850, got '0'"},
+        RangeCase{"simulate --scenes 2.5", "--scenes: expected an integer from 1 to 850, got '2.5'"},
+        RangeCase{"simulate --scenes -1", "--scenes: expected an integer from 1 to 850, got '-1'"},
         RangeCase{"simulate --seed -3", "--seed: expected an integer >= 0, got '-3'"},
         RangeCase{"simulate --samples-per-scene 1", "--samples-per-scene: expected an integer >= 2"},
         RangeCase{"simulate --boxes-per-sample 0", "--boxes-per-sample: expected an integer >= 1"},

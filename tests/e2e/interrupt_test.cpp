@@ -241,12 +241,12 @@ TEST_F(Interrupt, SigtermDuringSweepKeepsFinishedRowsAndTheRerunResumes) {
                                          "--config",
                                          "cbmot-score",
                                          "--grid",
-                                         "decay=0:0.39:0.01",
+                                         "decay=0:0.199:0.001",
                                          "--jobs",
                                          "2",
                                          "--out",
                                          out_.string()};
-  constexpr std::size_t kConfigs = 40;
+  constexpr std::size_t kConfigs = 200;
   {
     Child p(args, data_ / "sweep-term.log", TempMode::named);
     // Interrupt once some configurations have finished but not all.

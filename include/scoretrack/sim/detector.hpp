@@ -41,6 +41,9 @@ class DetectorModel {
     Vec3 centre_noise{};  // AR(1) states, in units of sigma
     Vec3 size_noise{};
     double yaw_noise = 0, vx_noise = 0, vy_noise = 0;
+    double score_noise = 0;
+    double detect_noise = 0;  // AR(1) behind the detection draw  // AR(1) in the score logit: an object's
+                              // scores are alike from frame to frame
   };
   struct Phantom {
     Vec3 translation;

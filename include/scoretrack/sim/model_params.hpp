@@ -84,20 +84,25 @@ struct DetectorClassParams {
 struct DetectorParams {
   std::array<DetectorClassParams, kNumDetectionClasses> per_class{};
   // Recall factors: (1 - occlusion)^occlusion_exponent and 1 - exp(-points / points_scale).
-  double occlusion_exponent = 0.3;
-  double points_scale = 3.0;
+  double occlusion_exponent = 0.2;
+  double points_scale = 2.0;
   double zero_points_recall = 0.01;
   // Miss bursts: a two-state Markov chain per object; in the bad state recall is multiplied by burst_recall.
-  double burst_enter = 0.04, burst_exit = 0.35, burst_recall = 0.15;
+  double burst_enter = 0.015, burst_exit = 0.35, burst_recall = 0.25;
+  // The detection draw is sigmoid(1.702 z) (about uniform) with z an AR(1) process per object with this
+  // coefficient: a detector that misses an object tends to miss it again (and the reverse).
+  double detection_correlation = 0.85;
   // Noise (one sigma); temporally correlated per object with this AR(1) coefficient.
   double noise_correlation = 0.6;
   double size_sigma0 = 0.04, size_sigma_per_m = 0.001;  // log-scale, per dimension
   double z_sigma0 = 0.05, z_sigma_per_m = 0.002;
-  double velocity_sigma0 = 0.15, velocity_sigma_per_m = 0.01, velocity_sigma_per_speed = 0.05;
+  double velocity_sigma0 = 0.07, velocity_sigma_per_m = 0.0045, velocity_sigma_per_speed = 0.022;
   double noise_scale = 1.0;  // multiplies every sigma above and in per_class
   // True-positive score: sigmoid(score_bias + score_slope * logit(p) + offset + score_sigma * N(0,1)),
-  // p = the object's detection probability (clipped to [0.02, 0.98]).
-  double score_bias = 0.0, score_slope = 1.0, score_sigma = 0.6;
+  // p = the object's detection probability (clipped to [0.02, 0.98]); N(0,1) is an AR(1) process per
+  // object with coefficient score_correlation.
+  double score_bias = 0.5, score_slope = 1.0, score_sigma = 0.6;
+  double score_correlation = 0.9;
   double score_threshold = 0.1;  // CenterPoint's nuScenes test config
   // Extra boxes of a detected object.
   double duplicate_probability = 0.04;
@@ -108,12 +113,15 @@ struct DetectorParams {
   // persistent unannotated static objects detected with probability phantom_recall.
   double false_positives_per_head = 100.0;
   double fp_near_object_fraction = 0.6;
-  double fp_score_tail_mean = 0.04;
-  double confident_false_positives = 1.5;
-  double phantoms_per_scene = 2.0;
+  double fp_score_tail_mean = 0.03;
+  double confident_false_positives = 0.5;
+  double phantoms_per_scene = 1.0;
   double phantom_recall = 0.6;
-  // Detection range (square, lidar frame) and CenterPoint's per-head box limit (nms_post_max_size).
+  double phantom_score_logit_mean = -0.8;  // per phantom: N(mean, 0.8) plus N(0, 0.5) per frame
+  // Detection range (square, lidar frame), CenterPoint's rotated-NMS IoU threshold inside a head
+  // (nms_iou_threshold of its nuScenes configs) and its per-head box limit (nms_post_max_size).
   double range_half_width = 54.0;
+  double nms_iou_threshold = 0.2;
   std::size_t max_per_head = 83;
 };
 
