@@ -100,8 +100,7 @@ DetectorModel::DetectorModel(const DetectorParams& params, const SceneWorld& wor
   }
 }
 
-double DetectorModel::ar1(double previous, Rng& rng) const {
-  const double rho = p_.noise_correlation;
+double DetectorModel::ar1(double previous, double rho, Rng& rng) {
   return rho * previous + std::sqrt(1.0 - rho * rho) * rng.normal();
 }
 
@@ -111,15 +110,13 @@ void DetectorModel::detect_object(std::size_t i, std::size_t k, std::vector<Dete
   Track& t = tracks_[i];
   // The per-object memory advances every frame, seen or not, so a burst can span frames out of range.
   t.bad = t.bad ? !t.rng.bernoulli(p_.burst_exit) : t.rng.bernoulli(p_.burst_enter);
-  for (auto& v : t.centre_noise) v = ar1(v, t.rng);
-  for (auto& v : t.size_noise) v = ar1(v, t.rng);
-  t.yaw_noise = ar1(t.yaw_noise, t.rng);
-  t.vx_noise = ar1(t.vx_noise, t.rng);
-  t.vy_noise = ar1(t.vy_noise, t.rng);
-  const double rho = p_.score_correlation;
-  t.score_noise = rho * t.score_noise + std::sqrt(1.0 - rho * rho) * t.rng.normal();
-  const double rd = p_.detection_correlation;
-  t.detect_noise = rd * t.detect_noise + std::sqrt(1.0 - rd * rd) * t.rng.normal();
+  for (auto& v : t.centre_noise) v = ar1(v, p_.noise_correlation, t.rng);
+  for (auto& v : t.size_noise) v = ar1(v, p_.noise_correlation, t.rng);
+  t.yaw_noise = ar1(t.yaw_noise, p_.noise_correlation, t.rng);
+  t.vx_noise = ar1(t.vx_noise, p_.noise_correlation, t.rng);
+  t.vy_noise = ar1(t.vy_noise, p_.noise_correlation, t.rng);
+  t.score_noise = ar1(t.score_noise, p_.score_correlation, t.rng);
+  t.detect_noise = ar1(t.detect_noise, p_.detection_correlation, t.rng);
   const double draw = pmath::sigmoid(1.702 * t.detect_noise);
 
   const DetectorView view = detector_view(agent.category);

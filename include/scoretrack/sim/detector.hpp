@@ -54,7 +54,7 @@ class DetectorModel {
   };
   void detect_object(std::size_t agent, std::size_t k, std::vector<Detection>& out);
   void add_false_positives(std::size_t k, Rng& rng, std::vector<Detection>& out);
-  double ar1(double previous, Rng& rng) const;
+  static double ar1(double previous, double rho, Rng& rng);
 
   const DetectorParams& p_;
   const SceneWorld& world_;
