@@ -124,6 +124,7 @@ SimulateSummary simulate(const SimulateOptions& options) {
   std::optional<std::vector<std::string>> names;
   std::unordered_set<std::string> detected;  // trainval: scenes that get detections
   ModelParams params = model_params(o.difficulty);
+  ScenesPerLog per_log;
   if (o.trainval) {
     names = trainval_scenes();
     const auto val = io::official_split_scenes("val");
@@ -131,6 +132,7 @@ SimulateSummary simulate(const SimulateOptions& options) {
     if (o.scenes == 0) o.scenes = names->size();
     o.split = "train";  // only for the version check: any trainval split
     params.world = trainval_world(params.world);
+    per_log = trainval_scenes_per_log();
   } else {
     names = io::official_split_scenes(o.split);
   }
@@ -153,10 +155,10 @@ SimulateSummary simulate(const SimulateOptions& options) {
   std::size_t log_capacity = 0, scenes_in_log = 0;
   std::int64_t log_start = kFirstLogStart, next_scene_start = 0;
   for (std::size_t s = 0; s < o.scenes; ++s) {
-    if (scenes_in_log == log_capacity) {  // a new log (drive) of 1 to 6 scenes
+    if (scenes_in_log == log_capacity) {  // a new log (drive)
       if (!logs.empty()) log_start += static_cast<std::int64_t>(log_rng.uniform(0.3, 3.0) * 86400.0) * kMicro;
       logs.push_back(make_log(tokens, logs.size(), log_rng.below(kLocations.size()), log_start));
-      log_capacity = 1 + log_rng.below(6);
+      log_capacity = per_log.min + log_rng.below(per_log.max - per_log.min + 1);
       scenes_in_log = 0;
       next_scene_start = log_start + static_cast<std::int64_t>(log_rng.uniform(10.0, 120.0) * kMicro);
     }

@@ -15,14 +15,18 @@ std::vector<std::string> trainval_scenes() {
 }
 
 WorldParams trainval_world(WorldParams world) {
-  // Set from the table counts alone (no tracking result was looked at): the default world gives 24
-  // annotations per instance against nuScenes' 18.1, so objects are annotated over 0.6 x the range
-  // (36-48 m instead of 60-80 m), and 1.6 x as many objects bring the instances per scene (75.7) and
-  // the annotations per sample (34.2) to those of v1.0-trainval.
-  world.annotation_range_min *= 0.6;
-  world.annotation_range_max *= 0.6;
-  world.density *= 1.6;
+  // Set from the table counts alone (no tracking result was looked at). The annotation range sets the
+  // annotations per instance (nuScenes 18.1; the default world's 60-80 m give 26.5), the density then the
+  // instances per scene (75.7); both were solved for the mean over seeds 1-20 of the 850 trainval
+  // scenes (docs/trainval.md).
+  world.annotation_range_min *= 0.545;
+  world.annotation_range_max *= 0.545;
+  world.density *= 1.75;
   return world;
+}
+
+ScenesPerLog trainval_scenes_per_log() {
+  return {8, 17};
 }
 
 }  // namespace scoretrack::sim

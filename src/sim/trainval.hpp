@@ -1,6 +1,8 @@
 #pragma once
-// What `simulate --trainval` changes: the scene list (the official train and val splits) and the world's
-// object counts, set so that the tables have the record counts of the real v1.0-trainval.
+// What `simulate --trainval` changes: the scene list (the official train and val splits), the world's
+// object counts and the scenes per log, set so that the tables have the record counts of the real
+// v1.0-trainval.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -15,5 +17,13 @@ std::vector<std::string> trainval_scenes();
 // default world have fewer, longer-lived objects. This world has more objects and a shorter annotation
 // range, so that instance and annotation counts match the real tables (docs/trainval.md).
 WorldParams trainval_world(WorldParams world);
+
+// How many consecutive scenes one log (drive) holds: uniform in [min, max].
+struct ScenesPerLog {
+  std::size_t min = 1, max = 6;
+};
+
+// nuScenes v1.0-trainval has 850 scenes in 68 logs, 12.5 per log on average.
+ScenesPerLog trainval_scenes_per_log();
 
 }  // namespace scoretrack::sim

@@ -4,6 +4,9 @@
 
 #include <map>
 #include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "scoretrack/io/splits.hpp"
 #include "scoretrack/sim/simulate.hpp"
@@ -84,6 +87,29 @@ TEST_F(Trainval, ScenesComeFromTrainAndValInNameOrder) {
   EXPECT_GT(in_val, 0u);
   EXPECT_LT(in_val, 14u);
   EXPECT_EQ(summary_.detected_scenes, in_val);
+}
+
+TEST_F(Trainval, LogsHoldEightToSeventeenConsecutiveScenes) {
+  // nuScenes: 850 scenes in 68 logs. Only the log of the last scene written may be cut short.
+  const auto scenes = table("scene");
+  std::vector<std::pair<std::string, std::size_t>> runs;  // (log, consecutive scenes)
+  for (const auto& s : scenes) {
+    const std::string log = s["log_token"];
+    if (runs.empty() || runs.back().first != log)
+      runs.emplace_back(log, 1);
+    else
+      ++runs.back().second;
+  }
+  std::set<std::string> logs;
+  for (const auto& l : table("log")) logs.insert(l["token"]);
+  EXPECT_EQ(logs.size(), runs.size());  // each log's scenes are consecutive
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_TRUE(logs.count(runs[i].first));
+    EXPECT_LE(runs[i].second, 17u);
+    if (i + 1 < runs.size()) {
+      EXPECT_GE(runs[i].second, 8u);
+    }
+  }
 }
 
 TEST_F(Trainval, EverySensorHasACalibrationPerSceneAndAKeyFramePerSample) {
