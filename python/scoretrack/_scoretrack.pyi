@@ -83,6 +83,7 @@ def track(
     scenes: Optional[Sequence[str]] = None,
     ignore_extra_samples: bool = False,
     meta: Optional[Mapping[str, bool]] = None,
+    camera: Optional[PathLike] = None,
 ) -> JsonDict: ...
 
 class Tracker:

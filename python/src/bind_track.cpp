@@ -3,13 +3,18 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <random>
+#include <sstream>
 
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "log_sink.hpp"
 #include "progress_log.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/fusion/fusion_runner.hpp"
 #include "scoretrack/io/frames.hpp"
 #include "scoretrack/tracking/track_runner.hpp"
 
@@ -41,11 +46,64 @@ std::vector<io::Frame> frames_of_request(py::handle frames, py::handle dataroot,
   return io::resolve_frames(source);
 }
 
+// A scratch file removed when it goes out of scope (the fusion stage writes its submission to a file).
+class ScratchFile {
+ public:
+  ScratchFile() {
+    const auto dir = std::filesystem::temp_directory_path();
+    std::random_device rd;
+    for (int attempt = 0; attempt < 100 && path_.empty(); ++attempt) {
+      auto p = dir / ("scoretrack-fused-" + std::to_string(rd()) + ".json");
+      if (!std::filesystem::exists(p)) path_ = std::move(p);
+    }
+    if (path_.empty()) throw Error("cannot create a scratch file in " + dir.string());
+  }
+  ScratchFile(const ScratchFile&) = delete;
+  ScratchFile& operator=(const ScratchFile&) = delete;
+  ~ScratchFile() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// The tracker followed by the fusion stage (`scoretrack track --fuse`): file inputs only, as the stage
+// streams both submissions.
+py::dict track_and_fuse(tracking::TrackerConfig cfg, py::handle detections, py::handle camera,
+                        const std::vector<io::Frame>& frames,
+                        const tracking::TrackRunOptions& track_options) {
+  const auto detections_path = as_path(detections);
+  const auto camera_path = as_path(camera);
+  if (!detections_path || !camera_path)
+    throw ConfigError(
+        "with camera=, give detections and camera as file paths (the fusion stage reads files)");
+  if (!cfg.fusion) cfg.fusion = fusion::FusionConfig{};  // main.py's defaults, as `track --fuse` does
+  fusion::FusionRunOptions options;
+  options.ignore_extra_samples = track_options.ignore_extra_samples;
+  options.meta_overrides = track_options.meta_overrides;
+  options.progress = track_options.progress;
+  const ScratchFile output;
+  {
+    py::gil_scoped_release release;
+    fusion::track_and_fuse_file(cfg, *cfg.fusion, *detections_path, *camera_path, frames, output.path(),
+                                options);
+  }
+  std::ifstream in(output.path(), std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return json_loads(text.str()).cast<py::dict>();
+}
+
 py::dict track(py::handle detections, py::handle frames, py::handle config, py::handle dataroot,
                const std::string& version, py::handle split, py::handle scenes, bool ignore_extra_samples,
-               py::handle meta) {
+               py::handle meta, py::handle camera) {
   sync_log_level();
   const tracking::TrackerConfig cfg = tracker_config(config);
+  if (cfg.fusion && camera.is_none())
+    throw ConfigError("the config has a \"fusion\" stage: give the camera tracklets with camera=PATH");
   tracking::TrackRunOptions options;
   options.ignore_extra_samples = ignore_extra_samples;
   if (!meta.is_none()) {
@@ -57,6 +115,11 @@ py::dict track(py::handle detections, py::handle frames, py::handle config, py::
     }
   }
   const auto frame_list = frames_of_request(frames, dataroot, version, split, scenes);
+  if (!camera.is_none()) {
+    ProgressLog progress("tracking and fusing frames");
+    options.progress = [&](std::size_t done, std::size_t total) { progress.update(done, total); };
+    return track_and_fuse(cfg, detections, camera, frame_list, options);
+  }
   std::vector<TrackedFrame> out;
   out.reserve(frame_list.size());
   auto sink = [&](const io::Frame& frame, std::span<const tracking::TrackOutput> boxes) {
@@ -95,7 +158,7 @@ py::dict track(py::handle detections, py::handle frames, py::handle config, py::
 // The incremental tracker: one FrameTracker stepped by the caller.
 class Tracker {
  public:
-  explicit Tracker(py::handle config) : config_(tracker_config(config)), tracker_(config_) {}
+  explicit Tracker(py::handle config) : config_(checked(tracker_config(config))), tracker_(config_) {}
 
   void reset() { tracker_.reset(); }
 
@@ -113,6 +176,15 @@ class Tracker {
   py::object config() const { return json_loads(tracking::to_json(config_).dump()); }
 
  private:
+  // The fusion stage needs the camera tracklets of whole scenes; step() has only the lidar frame.
+  static tracking::TrackerConfig checked(tracking::TrackerConfig config) {
+    if (config.fusion)
+      throw ConfigError(
+          "the config has a \"fusion\" stage, which Tracker.step cannot run: use scoretrack.track(..., "
+          "camera=PATH)");
+    return config;
+  }
+
   tracking::TrackerConfig config_;
   tracking::FrameTracker tracker_;
 };
@@ -123,7 +195,7 @@ void bind_track(py::module_& m) {
   m.def("track", &track, py::arg("detections"), py::kw_only(), py::arg("frames") = py::none(),
         py::arg("config") = py::none(), py::arg("dataroot") = py::none(),
         py::arg("version") = "v1.0-trainval", py::arg("split") = py::none(), py::arg("scenes") = py::none(),
-        py::arg("ignore_extra_samples") = false, py::arg("meta") = py::none(),
+        py::arg("ignore_extra_samples") = false, py::arg("meta") = py::none(), py::arg("camera") = py::none(),
         R"doc(Track detections into a nuScenes tracking submission, as `scoretrack track` does.
 
 detections: a detection submission (CenterPoint format) as a path, or as a dict
@@ -134,6 +206,8 @@ config: None (the defaults), a preset name ("centerpoint", "cbmot-count", "cbmot
     path, or a dict in the config file schema (e.g. {"preset": "cbmot-score", "decay": 0.15}).
 ignore_extra_samples: skip detections of samples outside the frame list instead of raising.
 meta: overrides of the output's meta flags, e.g. {"use_camera": True}.
+camera: camera tracklets (a tracking submission path) to fuse with the tracks, as `track --fuse`; required
+    by configs with a "fusion" stage (e.g. "cbmot-fusion"). detections must then be a path too.
 
 Returns the submission dict {"results": {token: [box, ...]}, "meta": {...}} equal to json.load of the
 file `scoretrack track` writes. Raises ValueError for bad parameters, scoretrack.InputError for bad data.

@@ -20,6 +20,22 @@ def presets():
     return sorted(p.stem for p in (ROOT / "tests" / "e2e" / "golden").glob("*.json"))
 
 
+def has_fusion(preset):
+    """The preset fuses camera tracklets (a "fusion" stage), so it needs data_samples/camera_tracks.json."""
+    with open(ROOT / "configs" / f"{preset}.json") as f:
+        return "fusion" in json.load(f)
+
+
+def step_presets():
+    """The presets Tracker.step can run: all but those with a fusion stage."""
+    return [p for p in presets() if not has_fusion(p)]
+
+
+def fuse_args(preset):
+    """The CLI arguments giving a preset its camera tracklets (none for lidar-only presets)."""
+    return ["--fuse", DATA / "camera_tracks.json"] if has_fusion(preset) else []
+
+
 def config_path(preset):
     """The preset's config file (built-in names and file-only presets alike)."""
     return str(ROOT / "configs" / f"{preset}.json")
@@ -54,7 +70,7 @@ def cli_tracks(cli, tmp_path_factory):
         if preset not in cache:
             path = out / f"{preset}.json"
             cli("track", "--detections", DATA / "detections.json", "--frames", DATA / "frames_meta.json",
-                "--config", config_path(preset), "--output", path)
+                "--config", config_path(preset), "--output", path, *fuse_args(preset))
             cache[preset] = path
         return cache[preset]
 

@@ -6,7 +6,7 @@ import json
 import pytest
 
 import scoretrack
-from conftest import DATA, config_path, presets
+from conftest import DATA, config_path, fuse_args, has_fusion, presets, step_presets
 
 
 def pub_test_loop(tracker, predictions, frames):
@@ -39,7 +39,7 @@ def pub_test_loop(tracker, predictions, frames):
     return results
 
 
-@pytest.mark.parametrize("preset", presets())
+@pytest.mark.parametrize("preset", step_presets())
 def test_step_equals_cli_track(preset, detections, frames, cli_tracks):
     predictions = copy.deepcopy(detections["results"])
     got = pub_test_loop(scoretrack.Tracker(config_path(preset)), predictions, frames)
@@ -52,6 +52,27 @@ def test_step_equals_cli_track(preset, detections, frames, cli_tracks):
         n += len(want[token])
     assert n > 1000  # the comparison is not vacuous
     assert predictions == detections["results"]  # inputs are not modified
+
+
+@pytest.mark.parametrize("preset", [p for p in presets() if has_fusion(p)])
+def test_track_with_camera_equals_cli_track_fuse(preset, frames, cli_tracks):
+    got = scoretrack.track(str(DATA / "detections.json"), frames=str(DATA / "frames_meta.json"),
+                           config=config_path(preset), camera=str(DATA / "camera_tracks.json"))
+    with open(cli_tracks(preset)) as f:
+        want = json.load(f)
+    assert got == want
+    assert sum(len(v) for v in want["results"].values()) > 1000
+
+
+def test_fusion_configs_need_the_camera_tracklets(detections):
+    with pytest.raises(ValueError, match="camera="):
+        scoretrack.track(str(DATA / "detections.json"), frames=str(DATA / "frames_meta.json"),
+                         config="cbmot-fusion")
+    with pytest.raises(ValueError, match="fusion"):
+        scoretrack.Tracker("cbmot-fusion")
+    with pytest.raises(ValueError, match="file paths"):
+        scoretrack.track(detections, frames=str(DATA / "frames_meta.json"), config="cbmot-fusion",
+                         camera=str(DATA / "camera_tracks.json"))
 
 
 def test_step_output_keys(detections, frames):
@@ -87,7 +108,8 @@ def test_this_build_reproduces_the_goldens(preset, cli, tmp_path):
         golden = json.load(f)
     tracks = tmp_path / "tracks.json"
     cli("track", "--detections", DATA / "detections.json", "--dataroot", DATA, "--version", "v1.0-trainval",
-        "--split", "val", "--config", DATA.parent / "configs" / f"{preset}.json", "--output", tracks)
+        "--split", "val", "--config", DATA.parent / "configs" / f"{preset}.json", "--output", tracks,
+        *fuse_args(preset))
     assert hashlib.sha256(tracks.read_bytes()).hexdigest() == golden["tracks_sha256"]
     summary = scoretrack.evaluate(str(tracks), str(DATA))
     for key in ("amota", "amotp", "mota", "motp", "ids", "frag", "tp", "fp", "fn"):
