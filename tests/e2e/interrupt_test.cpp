@@ -116,6 +116,17 @@ bool has_anonymous_temp(pid_t pid, const fs::path& dir) {
   return false;
 }
 
+// Whether `pid` is ready for `sig`: the CLI blocks SIGINT/SIGTERM in every thread and takes them with
+// sigwait() (the SigBlk mask of /proc/PID/status); before that, the signal would end the process with the
+// kernel's default action instead of our clean-up.
+bool handles(pid_t pid, int sig) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("SigBlk:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1)) & 1U;
+  }
+  return false;
+}
+
 std::size_t count_lines(const fs::path& file) {
   std::ifstream in(file);
   std::size_t n = 0;
@@ -205,7 +216,7 @@ TEST_F(Interrupt, SigtermDuringEvalLeavesNoOutputAndExits143) {
   Child p({"eval", "--results", (data_ / "tracks.json").string(), "--dataroot", data_.string(), "--split",
            "val", "--output-dir", out_.string()},
           data_ / "eval-term.log", TempMode::named);
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(wait_until([&] { return handles(p.pid(), SIGTERM) || !p.running(); }));
   ASSERT_TRUE(p.running()) << "eval ended before it could be interrupted:\n" << p.log();
   p.signal(SIGTERM);
   const int status = p.wait();
@@ -250,8 +261,12 @@ TEST_F(Interrupt, SigtermDuringSweepKeepsFinishedRowsAndTheRerunResumes) {
   {
     Child p(args, data_ / "sweep-term.log", TempMode::named);
     // Interrupt once some configurations have finished but not all.
-    ASSERT_TRUE(wait_until([&] { return p.log().find("loaded in") != std::string::npos || !p.running(); }));
-    std::this_thread::sleep_for(1500ms);
+    ASSERT_TRUE(wait_until(
+        [&] {
+          return (fs::exists(out_ / "results.jsonl") && count_lines(out_ / "results.jsonl") >= 1) ||
+                 !p.running();
+        },
+        300000ms));
     ASSERT_TRUE(p.running()) << "sweep ended before it could be interrupted:\n" << p.log();
     p.signal(SIGTERM);
     const int status = p.wait();
