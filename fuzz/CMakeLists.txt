@@ -9,9 +9,10 @@ set(SCORETRACK_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=und
 set(SCORETRACK_FUZZ_LIB_SOURCES
     src/core/interrupt.cpp src/eval/eval_config.cpp src/eval/ground_truth.cpp src/eval/gt_loader.cpp src/eval/python_json.cpp
     src/eval/table_stream.cpp src/eval/tracking_results.cpp src/eval/numpy_compat.cpp
-    src/tracking/tracker_config.cpp src/tracking/hungarian_associator.cpp src/sweep/parameter_grid.cpp
+    src/tracking/tracker_config.cpp src/fusion/fusion_config.cpp src/tracking/hungarian_associator.cpp
+    src/sweep/parameter_grid.cpp
     src/persist/ois_input.cpp src/persist/camera.cpp src/persist/image_box.cpp src/persist/json_fields.cpp)
-# The tracker config reads the kalman object, whose checks name the solvers, costs and motion models.
+# The tracker config reads the kalman and fusion objects, whose checks name the solvers, costs and models.
 file(GLOB SCORETRACK_FUZZ_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/*.cpp
      ${CMAKE_SOURCE_DIR}/src/tracking/kalman/*.cpp)
 list(TRANSFORM SCORETRACK_FUZZ_LIB_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/)

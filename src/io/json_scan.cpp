@@ -10,9 +10,10 @@
 namespace scoretrack::io {
 namespace {
 
-constexpr std::array<bool, 256> make_structural_table() {
-  std::array<bool, 256> t{};
-  t['['] = t[']'] = t['{'] = t['}'] = t['"'] = true;
+// Bytes, not bools: the four-byte skip below ORs entries without branching.
+constexpr std::array<unsigned char, 256> make_structural_table() {
+  std::array<unsigned char, 256> t{};
+  t['['] = t[']'] = t['{'] = t['}'] = t['"'] = 1;
   return t;
 }
 constexpr auto kStructural = make_structural_table();
