@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -33,7 +34,7 @@ struct SweepArgs {
   std::vector<std::string> grids;
   unsigned jobs = 0;
   std::uint64_t max_configs = 10000;
-  bool per_class = false, ignore_extra = false, no_cache = false;
+  bool per_class = false, ignore_extra = false, no_cache = false, extra_metrics = false;
   std::string cache_dir;
 };
 
@@ -46,12 +47,23 @@ double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-eval::Metric metric_or_throw(const std::string& name) {
-  const auto m = sweep::parse_metric(name);
+sweep::RankMetric metric_or_throw(const std::string& name) {
+  const auto m = sweep::RankMetric::parse(name);
   if (!m)
-    throw ConfigError("--metric: unknown metric '" + excerpt(name) +
-                      "' (amota, amotp, mota, recall, ids, ...)");
+    throw ConfigError("--metric: unknown metric '" + excerpt(name) + "' (" + sweep::rank_metric_names() +
+                      ")");
   return *m;
+}
+
+// Rows ranked by an extra metric that lack it (their sweep ran without the extra metrics) rank last.
+void warn_rows_without_extra(const std::vector<sweep::SweepRow>& rows, const sweep::RankMetric& metric,
+                             const std::string& where) {
+  if (!metric.is_extra()) return;
+  const auto missing = std::count_if(rows.begin(), rows.end(), [](const auto& r) { return !r.extra; });
+  if (missing > 0) {
+    spdlog::warn("{}: {} of {} rows have no {} (computed without --extra-metrics): ranked last", where,
+                 missing, rows.size(), metric.name());
+  }
 }
 
 void write_best(const std::filesystem::path& dir, const tracking::TrackerConfig& config) {
@@ -59,7 +71,7 @@ void write_best(const std::filesystem::path& dir, const tracking::TrackerConfig&
 }
 
 // The ranked table on stdout and best.json from the best row.
-std::size_t report_best(const std::vector<sweep::SweepRow>& rows, eval::Metric metric,
+std::size_t report_best(const std::vector<sweep::SweepRow>& rows, const sweep::RankMetric& metric,
                         const std::filesystem::path& out, const tracking::TrackerConfig& base) {
   const auto order = sweep::rank_rows(rows, metric);
   std::cout << sweep::ranked_table(rows, metric, 10) << std::flush;
@@ -106,6 +118,8 @@ void run_sweep(const SweepArgs& a) {
   // Everything that can be wrong with the request is checked before data is loaded.
   const auto metric = metric_or_throw(a.metric);
   if (a.per_class) sweep::check_per_class_metric(metric);
+  // HOTA and IDF1 cost a pass of their own: only when a ranking or the flag asks for them.
+  const bool extra_metrics = a.extra_metrics || metric.is_extra();
   if (a.out.empty()) throw ConfigError("sweep needs --out DIR");
   io::check_output_directory(a.out, "--out");
   tracking::TrackerConfig base;
@@ -124,7 +138,7 @@ void run_sweep(const SweepArgs& a) {
   if (!std::filesystem::is_regular_file(a.detections))
     throw InputError(a.detections, "", "detection file does not exist");
   const std::filesystem::path out = a.out;
-  auto plan = sweep::plan_sweep(grid, shard, sweep::read_results(out));
+  auto plan = sweep::plan_sweep(grid, shard, sweep::read_results(out), extra_metrics);
   const std::size_t shard_size = plan.todo.size() + plan.done.size();
   if (!plan.foreign.empty()) {
     spdlog::warn(
@@ -134,6 +148,8 @@ void run_sweep(const SweepArgs& a) {
   }
   spdlog::info("sweep: {} configurations in the grid, {} in shard {}/{}, {} already done, {} to run",
                grid.size(), shard_size, shard.index, shard.count, plan.done.size(), plan.todo.size());
+  if (!plan.stale.empty())
+    spdlog::info("sweep: {} of them have rows without extra metrics and run again", plan.stale.size());
 
   // Data are loaded only when something needs them (a finished sweep re-run just rewrites the outputs).
   std::optional<sweep::SweepInputs> inputs;
@@ -156,6 +172,7 @@ void run_sweep(const SweepArgs& a) {
         }};
     inputs = sweep::load_sweep_inputs(request);
     data = inputs->data();
+    data.extra_metrics = extra_metrics;
     const auto& ds = inputs->detections.stats();
     spdlog::info(
         "sweep: ground truth of {} scenes ({} samples) and {} detections loaded in {:.1f} s ({:.0f} MB of "
@@ -170,8 +187,10 @@ void run_sweep(const SweepArgs& a) {
     rows.insert(rows.end(), finished.begin(), finished.end());
     return rows;
   };
+  // Rows of other grids, and old rows not replaced yet (merge_rows keeps the first of a config: `rows`'s).
   auto with_foreign = [&](std::vector<sweep::SweepRow> rows) {
     rows.insert(rows.end(), plan.foreign.begin(), plan.foreign.end());
+    rows.insert(rows.end(), plan.stale.begin(), plan.stale.end());
     return sweep::merge_rows(std::move(rows));
   };
 
@@ -208,7 +227,7 @@ void run_sweep(const SweepArgs& a) {
   // Best and table over this grid's rows (rows of other grids stay in the files only).
   const std::size_t best = report_best(rows, metric, out, base);
   spdlog::info("sweep: best by {} is configuration {} ({}); wrote {}/{{{}, {}, {}}}", a.metric,
-               rows[best].index, sweep::format_number(rows[best].metric(metric)), a.out, sweep::kResultsCsv,
+               rows[best].index, sweep::format_number(metric.value(rows[best])), a.out, sweep::kResultsCsv,
                sweep::kResultsJsonl, sweep::kBestConfig);
   if (a.per_class) {
     const auto t2 = std::chrono::steady_clock::now();
@@ -226,11 +245,17 @@ void run_sweep(const SweepArgs& a) {
                 << params << "\n";
     }
     std::cout << "  best single row:                      " << a.metric << " "
-              << sweep::format_number(rows[best].metric(metric)) << "\n"
+              << sweep::format_number(metric.value(rows[best])) << "\n"
               << "  per-class config (evaluated, best.json): " << a.metric << " "
-              << sweep::format_number(outcome.per_class_tracking.overall(metric)) << "\n"
+              << sweep::format_number(metric.value(outcome.per_class_tracking, outcome.per_class_extra
+                                                                                   ? &*outcome.per_class_extra
+                                                                                   : nullptr))
+              << "\n"
               << "  one shared tracker, per-class max_distance (evaluated): " << a.metric << " "
-              << sweep::format_number(outcome.single_config_result.overall(metric)) << "\n"
+              << sweep::format_number(
+                     metric.value(outcome.single_config_result,
+                                  outcome.single_config_extra ? &*outcome.single_config_extra : nullptr))
+              << "\n"
               << std::flush;
     spdlog::info("sweep: per-class combinations evaluated in {:.1f} s; wrote {}/best_per_class.json",
                  since(t2), a.out);
@@ -254,6 +279,7 @@ void run_merge(const MergeArgs& a) {
   rows = sweep::merge_rows(std::move(rows));
   sweep::write_results(a.out, rows);
   spdlog::info("sweep merge: {} rows ({} duplicates dropped) -> {}", rows.size(), read - rows.size(), a.out);
+  warn_rows_without_extra(rows, metric, "sweep merge");
   if (!rows.empty()) report_best(rows, metric, a.out, tracking::TrackerConfig{});
 }
 
@@ -282,7 +308,14 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--mem", args->mem,
                   "Memory limit of this process, e.g. a cluster node's (6G, 6000M; plain numbers are MB as "
                   "in Slurm); default: what the machine and its cgroup have available");
-  cmd->add_option("--metric", args->metric, "Ranking metric")->capture_default_str();
+  cmd->add_option("--metric", args->metric,
+                  "Ranking metric: a devkit metric (amota, mota, ids, ...) or an extra metric (hota, idf1, "
+                  "deta, assa, ...: computed for every configuration)")
+      ->capture_default_str();
+  cmd->add_flag(
+      "--extra-metrics", args->extra_metrics,
+      "Also compute eval --extra-metrics' HOTA and IDF1 for every configuration (implied by an extra "
+      "--metric); their columns are added to the results");
   cmd->add_flag("--per-class", args->per_class, "Choose parameters per class and evaluate their combination");
   cmd->add_flag("--ignore-extra-samples", args->ignore_extra,
                 "Skip detections of samples outside the split instead of refusing the file");
@@ -299,7 +332,8 @@ void add_sweep_command(CLI::App& app) {
   auto* merge_cmd = cmd->add_subcommand("merge", "Merge sweep directories (e.g. shards) into one");
   merge_cmd->add_option("dirs", merge->dirs, "Sweep directories")->required();
   merge_cmd->add_option("--out", merge->out, "Merged sweep directory")->required();
-  merge_cmd->add_option("--metric", merge->metric, "Ranking metric")->capture_default_str();
+  merge_cmd->add_option("--metric", merge->metric, "Ranking metric (as sweep --metric)")
+      ->capture_default_str();
   merge_cmd->callback([merge] { run_merge(*merge); });
   cmd->callback([args, merge_cmd] {
     if (merge_cmd->parsed()) return;

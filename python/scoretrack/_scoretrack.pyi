@@ -107,6 +107,7 @@ def sweep(
     max_configs: int = 10000,
     eval_config: Optional[PathLike] = None,
     ignore_extra_samples: bool = False,
+    extra_metrics: bool = False,
 ) -> list[JsonDict]: ...
 def simulate(
     out_dir: PathLike,

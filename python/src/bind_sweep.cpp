@@ -25,7 +25,7 @@ std::string path_arg(py::handle value, const char* name) {
 
 py::list sweep(py::handle detections, py::handle dataroot, py::handle grid, const std::string& version,
                const std::string& split, py::handle config, unsigned jobs, std::uint64_t max_configs,
-               py::handle eval_config_path, bool ignore_extra_samples) {
+               py::handle eval_config_path, bool ignore_extra_samples, bool extra_metrics) {
   sync_log_level();
   const tracking::TrackerConfig base = tracker_config(config);
   if (!PyDict_Check(grid.ptr()))
@@ -48,7 +48,9 @@ py::list sweep(py::handle detections, py::handle dataroot, py::handle grid, cons
     sweep::SweepRunOptions options;
     options.jobs = jobs;
     options.progress = [&](std::size_t done, std::size_t total) { progress.update(done, total); };
-    rows = sweep::run_configurations(inputs.data(), parameter_grid, plan.todo, options).rows;
+    auto data = inputs.data();
+    data.extra_metrics = extra_metrics;
+    rows = sweep::run_configurations(data, parameter_grid, plan.todo, options).rows;
   }
   py::list out;
   for (const auto& row : rows) out.append(json_loads(sweep::to_jsonl_line(row)));
@@ -106,7 +108,7 @@ void bind_sweep(py::module_& m) {
   m.def("sweep", &sweep, py::arg("detections"), py::arg("dataroot"), py::arg("grid"), py::kw_only(),
         py::arg("version") = "v1.0-trainval", py::arg("split") = "val", py::arg("config") = py::none(),
         py::arg("jobs") = 0u, py::arg("max_configs") = 10000u, py::arg("eval_config") = py::none(),
-        py::arg("ignore_extra_samples") = false,
+        py::arg("ignore_extra_samples") = false, py::arg("extra_metrics") = false,
         R"doc(Track and evaluate every configuration of a grid, as `scoretrack sweep` does (in memory).
 
 detections: a detection file path; dataroot/version/split: the ground truth.
@@ -114,9 +116,13 @@ grid: {parameter: "start:stop:step" | "a,b,c" | [values]}, the grid file's forma
     activation, deletion, detection stand for the *_threshold parameters).
 config: the base tracker config (the forms of scoretrack.track). jobs: configurations in parallel
     (0 = hardware threads). max_configs: larger grids are refused. eval_config: an evaluation config file.
+extra_metrics: also compute HOTA and IDF1 (as `sweep --extra-metrics`, or `--metric hota`), in each
+    row's "extra_metrics".
 
 Returns one dict per configuration in grid order, as the lines of results.jsonl: index, params,
-metrics (the 17 mean metrics, None where undefined), amota and mota per class, config.)doc");
+metrics (the 17 mean metrics, None where undefined), amota and mota per class, with extra_metrics=True
+also extra_metrics ({"label_metrics": {"hota": {class: v}, "idf1": {class: v}}, "hota": v, ..., "idfn": v}),
+config. Rank them with e.g. max(rows, key=lambda r: r["extra_metrics"]["hota"]).)doc");
 
   m.def("simulate", &simulate, py::arg("out_dir"), py::kw_only(), py::arg("scenes") = 10, py::arg("seed") = 0,
         py::arg("version") = "v1.0-trainval", py::arg("split") = "val", py::arg("boxes_per_sample") = 500,

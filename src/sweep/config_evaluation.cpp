@@ -38,6 +38,14 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+// eval --extra-metrics on the tracks the devkit's pass just scored (same default distance rounding).
+eval::ExtraMetrics extra_metrics_of(const std::vector<eval::SceneTracks>& scenes,
+                                    const eval::EvalResult& result, const SweepData& data,
+                                    unsigned eval_threads) {
+  return eval::compute_extra_metrics(scenes, result, data.eval_config, false, eval_threads,
+                                     eval::EvalOptions{}.distance_rounding);
+}
+
 }  // namespace
 
 eval::TrackingResults track_in_memory(const DetectionStore& detections, const tracking::TrackerConfig& config,
@@ -60,17 +68,18 @@ eval::TrackingResults track_in_memory(const DetectionStore& detections, const tr
   return results;
 }
 
-eval::EvalResult evaluate_results(const SweepData& data, eval::TrackingResults&& results,
-                                  unsigned eval_threads) {
+Evaluation evaluate_results(const SweepData& data, eval::TrackingResults&& results, unsigned eval_threads) {
   results.meta_json = data.meta_json;
   eval::validate_tracking_results(results, *data.gt, data.eval_config, "tracker output");
   std::vector<eval::SceneTracks> scenes = eval::build_scene_tracks(*data.gt, results, data.eval_config);
   decltype(results.samples)().swap(results.samples);  // free the boxes before the metric runs
   eval::EvalOptions options;
   options.threads = eval_threads;
-  eval::EvalResult res = eval::evaluate_tracks(scenes, data.eval_config, options);
-  res.meta_json = data.meta_json;
-  return res;
+  Evaluation out;
+  out.result = eval::evaluate_tracks(scenes, data.eval_config, options);
+  out.result.meta_json = data.meta_json;
+  if (data.extra_metrics) out.extra = extra_metrics_of(scenes, out.result, data, eval_threads);
+  return out;
 }
 
 std::vector<eval::GroundTruth> split_by_scene(const eval::GroundTruth& gt) {
@@ -160,6 +169,7 @@ ConfigEvaluation evaluate_config(const SweepData& data, const tracking::TrackerC
   options.threads = eval_threads;
   out.result = eval::evaluate_tracks(scenes, data.eval_config, options);
   out.result.meta_json = data.meta_json;
+  if (data.extra_metrics) out.extra = extra_metrics_of(scenes, out.result, data, eval_threads);
   if (loop) {
     out.stats = loop->stats();
   } else {

@@ -8,10 +8,10 @@
 namespace scoretrack::sweep {
 namespace {
 
-bool better(double a, double b, eval::Metric metric) {
+bool better(double a, double b, const RankMetric& metric) {
   if (std::isnan(a)) return false;
   if (std::isnan(b)) return true;
-  return higher_is_better(metric) ? a > b : a < b;
+  return metric.higher_is_better() ? a > b : a < b;
 }
 
 bool is_gate(const std::string& name) {
@@ -32,7 +32,8 @@ nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
-nlohmann::ordered_json metrics_json(const eval::EvalResult& r) {
+nlohmann::ordered_json metrics_json(const eval::EvalResult& r,
+                                    const std::optional<eval::ExtraMetrics>& extra) {
   nlohmann::ordered_json j;
   nlohmann::ordered_json mean = nlohmann::ordered_json::object();
   for (std::size_t k = 0; k < eval::kNumMetrics; ++k)
@@ -45,26 +46,28 @@ nlohmann::ordered_json metrics_json(const eval::EvalResult& r) {
     }
     j[std::string(eval::metric_name(m))] = per;
   }
+  if (extra) {
+    j["extra_metrics"] = extra_metrics_json(make_extra_row_metrics(*extra));  // a row's form of them
+  }
   return j;
 }
 
 }  // namespace
 
-void check_per_class_metric(eval::Metric metric) {
-  if (metric != eval::Metric::amota && metric != eval::Metric::mota) {
-    throw ConfigError(
-        "--per-class ranks classes by amota or mota (the per-class metrics a sweep keeps), not " +
-        std::string(eval::metric_name(metric)));
+void check_per_class_metric(const RankMetric& metric) {
+  if (!metric.has_class_values()) {
+    throw ConfigError(concat(
+        "--per-class ranks classes by amota, mota, hota or idf1 (the per-class metrics a sweep keeps), not ",
+        metric.name()));
   }
 }
 
-double class_metric(const SweepRow& row, eval::Metric metric, ObjectClass cls) {
-  check_per_class_metric(metric);
-  return metric == eval::Metric::amota ? row.class_amota[class_index(cls)] : row.class_mota[class_index(cls)];
+double class_metric(const SweepRow& row, const RankMetric& metric, ObjectClass cls) {
+  return metric.class_value(row, cls);
 }
 
 std::array<std::size_t, kNumTrackingClasses> best_rows_per_class(const std::vector<SweepRow>& rows,
-                                                                 eval::Metric metric) {
+                                                                 const RankMetric& metric) {
   if (rows.empty()) throw Error("per-class selection needs at least one result row");
   std::array<std::size_t, kNumTrackingClasses> best{};
   for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
@@ -82,7 +85,7 @@ tracking::TrackerConfig row_config(const SweepRow& row, const tracking::TrackerC
 }
 
 tracking::TrackerConfig combine_max_distance(const std::vector<SweepRow>& rows, std::size_t best,
-                                             eval::Metric metric, const tracking::TrackerConfig& base) {
+                                             const RankMetric& metric, const tracking::TrackerConfig& base) {
   tracking::TrackerConfig combined = row_config(rows[best], base);
   combined.per_class.clear();  // one shared tracker, by definition
   for (const auto& [name, value] : rows[best].params) {
@@ -124,23 +127,27 @@ tracking::TrackerConfig combine_per_class(const std::vector<SweepRow>& rows,
 }
 
 PerClassOutcome evaluate_per_class(const SweepData& data, const std::vector<SweepRow>& rows, std::size_t best,
-                                   eval::Metric metric, const tracking::TrackerConfig& base,
+                                   const RankMetric& metric, const tracking::TrackerConfig& base,
                                    unsigned eval_threads) {
   PerClassOutcome out;
   out.class_rows = best_rows_per_class(rows, metric);
   out.per_class_config = combine_per_class(rows, out.class_rows, best, base);
-  out.per_class_tracking =
+  auto per_class =
       evaluate_results(data, track_in_memory(*data.detections, out.per_class_config), eval_threads);
+  out.per_class_tracking = std::move(per_class.result);
+  out.per_class_extra = std::move(per_class.extra);
   out.single_config = combine_max_distance(rows, best, metric, base);
-  out.single_config_result =
-      evaluate_results(data, track_in_memory(*data.detections, out.single_config), eval_threads);
+  auto single = evaluate_results(data, track_in_memory(*data.detections, out.single_config), eval_threads);
+  out.single_config_result = std::move(single.result);
+  out.single_config_extra = std::move(single.extra);
   return out;
 }
 
 nlohmann::ordered_json per_class_report(const std::vector<SweepRow>& rows, std::size_t best,
-                                        eval::Metric metric, const PerClassOutcome& outcome) {
+                                        const RankMetric& metric, const PerClassOutcome& outcome) {
   nlohmann::ordered_json j;
-  j["metric"] = std::string(eval::metric_name(metric));
+  const std::string name(metric.name());
+  j["metric"] = name;
   nlohmann::ordered_json classes = nlohmann::ordered_json::object();
   for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
     const SweepRow& r = rows[outcome.class_rows[c]];
@@ -149,22 +156,21 @@ nlohmann::ordered_json per_class_report(const std::vector<SweepRow>& rows, std::
     nlohmann::ordered_json params = nlohmann::ordered_json::object();
     for (const auto& [n, v] : r.params) params[n] = v;
     e["params"] = params;
-    e[std::string(eval::metric_name(metric))] =
-        number_or_null(class_metric(r, metric, static_cast<ObjectClass>(c)));
+    e[name] = number_or_null(class_metric(r, metric, static_cast<ObjectClass>(c)));
     e["config"] = r.config;
     classes[std::string(kClassNames[c])] = e;
   }
   j["classes"] = classes;
   nlohmann::ordered_json best_row;
   best_row["index"] = rows[best].index;
-  best_row[std::string(eval::metric_name(metric))] = number_or_null(rows[best].metric(metric));
+  best_row[name] = number_or_null(metric.value(rows[best]));
   j["best_single_row"] = best_row;
-  j["per_class_tracking"] = metrics_json(outcome.per_class_tracking);
+  j["per_class_tracking"] = metrics_json(outcome.per_class_tracking, outcome.per_class_extra);
   j["per_class_tracking"]["config"] = tracking::to_json(outcome.per_class_config);
   j["per_class_tracking"]["note"] =
       "each class tracked on its own with its best row's parameters (per_class entries); written to "
       "best.json; evaluated";
-  j["single_config"] = metrics_json(outcome.single_config_result);
+  j["single_config"] = metrics_json(outcome.single_config_result, outcome.single_config_extra);
   j["single_config"]["config"] = tracking::to_json(outcome.single_config);
   j["single_config"]["note"] =
       "best row with per-class max_distance from the best row per class among rows sharing every other "

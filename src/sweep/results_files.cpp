@@ -68,18 +68,20 @@ void write_results(const std::filesystem::path& dir, const std::vector<SweepRow>
     jsonl.commit();
   }
   const auto names = parameter_names(unordered);
+  const bool extra =
+      std::any_of(rows.begin(), rows.end(), [](const SweepRow* r) { return r->extra.has_value(); });
   io::AtomicFile csv(dir / kResultsCsv);
-  csv.write(csv_header(names));
-  for (const auto* r : rows) csv.write(csv_line(*r, names));
+  csv.write(csv_header(names, extra));
+  for (const auto* r : rows) csv.write(csv_line(*r, names, extra));
   csv.commit();
 }
 
-std::vector<std::size_t> rank_rows(const std::vector<SweepRow>& rows, eval::Metric metric) {
+std::vector<std::size_t> rank_rows(const std::vector<SweepRow>& rows, const RankMetric& metric) {
   std::vector<std::size_t> order(rows.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  const bool higher = higher_is_better(metric);
+  const bool higher = metric.higher_is_better();
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const double va = rows[a].metric(metric), vb = rows[b].metric(metric);
+    const double va = metric.value(rows[a]), vb = metric.value(rows[b]);
     if (std::isnan(va) != std::isnan(vb)) return std::isnan(vb);
     if (!std::isnan(va) && va != vb) return higher ? va > vb : va < vb;
     return rows[a].index < rows[b].index;
@@ -87,7 +89,7 @@ std::vector<std::size_t> rank_rows(const std::vector<SweepRow>& rows, eval::Metr
   return order;
 }
 
-std::string ranked_table(const std::vector<SweepRow>& rows, eval::Metric metric, std::size_t count) {
+std::string ranked_table(const std::vector<SweepRow>& rows, const RankMetric& metric, std::size_t count) {
   const auto order = rank_rows(rows, metric);
   const auto names = parameter_names(rows);
   using eval::Metric;
@@ -97,7 +99,7 @@ std::string ranked_table(const std::vector<SweepRow>& rows, eval::Metric metric,
   header.insert(header.end(), names.begin(), names.end());
   for (const auto m : shown) header.emplace_back(eval::metric_name(m));
   if (std::find(std::begin(shown), std::end(shown), metric) == std::end(shown)) {
-    header.emplace_back(eval::metric_name(metric));
+    header.emplace_back(metric.name());
   }
   cells.push_back(header);
   for (std::size_t k = 0; k < std::min(count, order.size()); ++k) {
@@ -116,7 +118,7 @@ std::string ranked_table(const std::vector<SweepRow>& rows, eval::Metric metric,
       return std::string(buf);
     };
     for (const auto m : shown) line.push_back(fmt(r.metric(m), m == Metric::ids));
-    if (header.size() > line.size()) line.push_back(fmt(r.metric(metric), false));
+    if (header.size() > line.size()) line.push_back(fmt(metric.value(r), false));
     cells.push_back(line);
   }
   std::vector<std::size_t> width(header.size(), 0);

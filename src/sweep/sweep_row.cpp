@@ -10,6 +10,7 @@ namespace scoretrack::sweep {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kExtraKey = "extra_metrics";
 
 nlohmann::json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
@@ -52,8 +53,20 @@ std::string format_number(double v) {
   return std::string(buf, r.ptr);
 }
 
+ExtraRowMetrics make_extra_row_metrics(const eval::ExtraMetrics& extra) {
+  ExtraRowMetrics m;
+  for (std::size_t k = 0; k < kNumExtraMetrics; ++k)
+    m.means[k] = eval::extra_metric_value(extra.hota_mean, extra.identity_mean, k);
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+    const auto& e = extra.classes[c];
+    m.class_hota[c] = e.evaluated ? eval::extra_metric_value(e.hota, e.identity, kExtraHota) : kNaN;
+    m.class_idf1[c] = e.evaluated ? eval::extra_metric_value(e.hota, e.identity, kExtraIdf1) : kNaN;
+  }
+  return m;
+}
+
 SweepRow make_row(std::uint64_t index, std::vector<std::pair<std::string, std::string>> params,
-                  nlohmann::json config, const eval::EvalResult& result) {
+                  nlohmann::json config, const eval::EvalResult& result, const eval::ExtraMetrics* extra) {
   SweepRow row;
   row.index = index;
   row.params = std::move(params);
@@ -63,7 +76,24 @@ SweepRow make_row(std::uint64_t index, std::vector<std::pair<std::string, std::s
     row.class_amota[c] = result.label_metrics[eval::metric_index(eval::Metric::amota)][c];
     row.class_mota[c] = result.label_metrics[eval::metric_index(eval::Metric::mota)][c];
   }
+  if (extra) row.extra = make_extra_row_metrics(*extra);
   return row;
+}
+
+nlohmann::ordered_json extra_metrics_json(const ExtraRowMetrics& m) {
+  // As metrics_summary.json's "extra_metrics": per-class values under "label_metrics", then the means.
+  nlohmann::ordered_json extra, labels, hota = nlohmann::ordered_json::object(),
+                                        idf1 = nlohmann::ordered_json::object();
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+    hota[std::string(kClassNames[c])] = number_or_null(m.class_hota[c]);
+    idf1[std::string(kClassNames[c])] = number_or_null(m.class_idf1[c]);
+  }
+  labels["hota"] = hota;
+  labels["idf1"] = idf1;
+  extra["label_metrics"] = labels;
+  for (std::size_t k = 0; k < kNumExtraMetrics; ++k)
+    extra[std::string(eval::kExtraMetricNames[k])] = number_or_null(m.means[k]);
+  return extra;
 }
 
 std::string config_key(const nlohmann::json& config) {
@@ -87,6 +117,7 @@ std::string to_jsonl_line(const SweepRow& row) {
   }
   j["amota"] = amota;
   j["mota"] = mota;
+  if (row.extra) j[kExtraKey] = extra_metrics_json(*row.extra);
   j["config"] = row.config;
   return j.dump() + "\n";
 }
@@ -117,6 +148,25 @@ SweepRow row_from_json(const nlohmann::json& j, const std::string& source, const
       (*dst)[c] = read_number(*obj, kClassNames[c], source, concat(place, " ", key));
     }
   }
+  const auto extra = j.find(kExtraKey);
+  if (extra != j.end()) {
+    const std::string at = concat(place, " ", kExtraKey);
+    if (!extra->is_object()) throw InputError(source, place, concat("\"", kExtraKey, "\" must be an object"));
+    ExtraRowMetrics m;
+    for (std::size_t k = 0; k < kNumExtraMetrics; ++k)
+      m.means[k] = read_number(*extra, eval::kExtraMetricNames[k], source, at);
+    const auto labels = extra->find("label_metrics");
+    if (labels == extra->end() || !labels->is_object())
+      throw InputError(source, at, "missing \"label_metrics\" object");
+    for (const auto& [key, dst] : {std::pair{"hota", &m.class_hota}, std::pair{"idf1", &m.class_idf1}}) {
+      const auto obj = labels->find(key);
+      if (obj == labels->end() || !obj->is_object())
+        throw InputError(source, at, concat("missing \"label_metrics\" \"", key, "\" object"));
+      for (std::size_t c = 0; c < kNumTrackingClasses; ++c)
+        (*dst)[c] = read_number(*obj, kClassNames[c], source, concat(at, " label_metrics ", key));
+    }
+    row.extra = m;
+  }
   return row;
 }
 
@@ -129,17 +179,23 @@ SweepRow row_from_json(const nlohmann::ordered_json& j, const std::string& sourc
   return row;
 }
 
-std::string csv_header(const std::vector<std::string>& param_names) {
+std::string csv_header(const std::vector<std::string>& param_names, bool extra_columns) {
   std::string s = "index";
   for (const auto& p : param_names) s += "," + p;
   for (const auto m : eval::kMetricNames) s += concat(",", m);
   for (const auto c : std::array<std::string_view, 2>{"amota", "mota"}) {
     for (std::size_t k = 0; k < kNumTrackingClasses; ++k) s += concat(",", c, ".", kClassNames[k]);
   }
+  if (extra_columns) {
+    for (const auto m : eval::kExtraMetricNames) s += concat(",", m);
+    for (const auto c : std::array<std::string_view, 2>{"hota", "idf1"}) {
+      for (std::size_t k = 0; k < kNumTrackingClasses; ++k) s += concat(",", c, ".", kClassNames[k]);
+    }
+  }
   return s + "\n";
 }
 
-std::string csv_line(const SweepRow& row, const std::vector<std::string>& param_names) {
+std::string csv_line(const SweepRow& row, const std::vector<std::string>& param_names, bool extra_columns) {
   std::string s = std::to_string(row.index);
   for (const auto& p : param_names) {
     s += ",";
@@ -158,6 +214,19 @@ std::string csv_line(const SweepRow& row, const std::vector<std::string>& param_
   for (const double v : row.metrics) s += "," + format_number(v);
   for (const double v : row.class_amota) s += "," + format_number(v);
   for (const double v : row.class_mota) s += "," + format_number(v);
+  if (extra_columns) {
+    const ExtraRowMetrics none = [] {
+      ExtraRowMetrics m;
+      m.means.fill(kNaN);
+      m.class_hota.fill(kNaN);
+      m.class_idf1.fill(kNaN);
+      return m;
+    }();
+    const ExtraRowMetrics& e = row.extra ? *row.extra : none;
+    for (const double v : e.means) s += "," + format_number(v);
+    for (const double v : e.class_hota) s += "," + format_number(v);
+    for (const double v : e.class_idf1) s += "," + format_number(v);
+  }
   return s + "\n";
 }
 
@@ -175,13 +244,6 @@ bool higher_is_better(eval::Metric m) {
     default:
       return false;
   }
-}
-
-std::optional<eval::Metric> parse_metric(std::string_view name) {
-  for (std::size_t k = 0; k < eval::kNumMetrics; ++k) {
-    if (eval::kMetricNames[k] == name) return static_cast<eval::Metric>(k);
-  }
-  return std::nullopt;
 }
 
 }  // namespace scoretrack::sweep

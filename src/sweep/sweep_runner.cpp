@@ -14,7 +14,8 @@
 
 namespace scoretrack::sweep {
 
-SweepPlan plan_sweep(const ParameterGrid& grid, const Shard& shard, std::vector<SweepRow> existing) {
+SweepPlan plan_sweep(const ParameterGrid& grid, const Shard& shard, std::vector<SweepRow> existing,
+                     bool need_extra) {
   std::unordered_map<std::string, std::size_t> by_key;
   for (std::size_t i = 0; i < existing.size(); ++i) by_key.emplace(config_key(existing[i].config), i);
   std::vector<bool> used(existing.size(), false);
@@ -38,6 +39,11 @@ SweepPlan plan_sweep(const ParameterGrid& grid, const Shard& shard, std::vector<
     SweepRow row = existing[found->second];
     row.index = i;
     row.params = grid.parameters(i);
+    if (need_extra && !row.extra) {
+      plan.todo.push_back(i);  // run again for its extra metrics; the new row replaces this one
+      plan.stale.push_back(std::move(row));
+      continue;
+    }
     plan.done.push_back(std::move(row));
   }
   for (std::size_t i = 0; i < existing.size(); ++i) {
@@ -69,8 +75,8 @@ SweepRunResult run_configurations(const SweepData& data, const ParameterGrid& gr
         throw_if_interrupted();
         const auto config = grid.config(indices[k]);
         const ConfigEvaluation ev = evaluate_config(data, config, 1);
-        SweepRow row =
-            make_row(indices[k], grid.parameters(indices[k]), tracking::to_json(config), ev.result);
+        SweepRow row = make_row(indices[k], grid.parameters(indices[k]), tracking::to_json(config), ev.result,
+                                ev.extra ? &*ev.extra : nullptr);
         const std::lock_guard lock(mutex);
         slots[k] = std::move(row);
         track_seconds += ev.track_seconds;

@@ -19,6 +19,20 @@ def test_sweep_rows_equal_the_cli_results(tmp_path, cli):
         assert rows == [json.loads(line) for line in f]
 
 
+def test_sweep_extra_metrics_rows_equal_the_cli_ranked_by_hota(tmp_path, cli):
+    grid = {"decay": "0.05,0.3"}
+    rows = scoretrack.sweep(str(DATA / "detections.json"), str(DATA), grid, config="cbmot-score", jobs=2,
+                            extra_metrics=True)
+    assert all(isinstance(r["extra_metrics"]["hota"], float) for r in rows)
+    out = tmp_path / "sweep"
+    cli("sweep", "--detections", DATA / "detections.json", "--dataroot", DATA, "--split", "val", "--config",
+        "cbmot-score", "--grid", "decay=0.05,0.3", "--metric", "hota", "--jobs", "2", "--out", out)
+    with open(out / "results.jsonl") as f:
+        assert rows == [json.loads(line) for line in f]
+    plain = scoretrack.sweep(str(DATA / "detections.json"), str(DATA), grid, config="cbmot-score", jobs=2)
+    assert all("extra_metrics" not in r for r in plain)
+
+
 def test_simulate_equals_the_cli(tmp_path, cli):
     a, b = tmp_path / "py", tmp_path / "cli"
     summary = scoretrack.simulate(str(a), scenes=1, seed=5, boxes_per_sample=20, samples_per_scene=6)

@@ -3,10 +3,12 @@
 // One sweep configuration end to end in memory: the tracker over the stored detections, its boxes
 // straight into an eval::TrackingResults, then the nuScenes evaluation. No files are touched.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "scoretrack/eval/evaluate.hpp"
+#include "scoretrack/eval/extra_metrics.hpp"
 #include "scoretrack/sweep/detection_store.hpp"
 #include "scoretrack/tracking/track_runner.hpp"
 
@@ -23,10 +25,20 @@ struct SweepData {
   std::string meta_json = "{}";
   // The second source of a config's fusion stage (sweep --fuse), per frame in detections' order.
   const std::vector<std::vector<fusion::SecondTracklet>>* camera = nullptr;
+  // Also compute eval --extra-metrics' HOTA and Identity (sweep --metric hota, --extra-metrics) on the
+  // same tracks; off by default, when nothing beyond the devkit's pass runs.
+  bool extra_metrics = false;
+};
+
+// The metrics of one evaluated configuration.
+struct Evaluation {
+  eval::EvalResult result;
+  std::optional<eval::ExtraMetrics> extra;  // when SweepData::extra_metrics
 };
 
 struct ConfigEvaluation {
   eval::EvalResult result;
+  std::optional<eval::ExtraMetrics> extra;  // when SweepData::extra_metrics
   tracking::TrackRunStats stats;
   double track_seconds = 0.0;  // wall clock
   double eval_seconds = 0.0;
@@ -42,8 +54,7 @@ eval::TrackingResults track_in_memory(const DetectionStore& detections, const tr
 // validate_tracking_results + the evaluation; `results` is consumed so its memory is freed before the
 // metric runs (eval::evaluate's two steps, done here one after the other). Single-threaded when
 // eval_threads == 1, which sweeps use so that jobs do not oversubscribe the cores.
-eval::EvalResult evaluate_results(const SweepData& data, eval::TrackingResults&& results,
-                                  unsigned eval_threads);
+Evaluation evaluate_results(const SweepData& data, eval::TrackingResults&& results, unsigned eval_threads);
 
 // One GroundTruth per scene of `gt` (same split name and custom flag).
 std::vector<eval::GroundTruth> split_by_scene(const eval::GroundTruth& gt);

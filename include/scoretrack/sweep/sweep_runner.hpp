@@ -15,11 +15,16 @@ struct SweepPlan {
   std::vector<std::uint64_t> todo;  // grid indices to run, ascending
   std::vector<SweepRow> done;       // rows of this shard already in the results (re-indexed to this grid)
   std::vector<SweepRow> foreign;  // earlier rows that are not configurations of this shard: kept as they are
+  // Rows without extra metrics of configurations in `todo` (need_extra; re-indexed): not results of this
+  // run, but kept in the files until their new rows replace them.
+  std::vector<SweepRow> stale;
 };
 
-// Every configuration of `shard` whose effective config is not among `existing` goes to `todo`.
+// Every configuration of `shard` whose effective config is not among `existing` goes to `todo`; with
+// `need_extra` also those whose row has no extra metrics (the old row goes to `stale`).
 // Validates every configuration's config (so bad combinations fail before any work).
-SweepPlan plan_sweep(const ParameterGrid& grid, const Shard& shard, std::vector<SweepRow> existing);
+SweepPlan plan_sweep(const ParameterGrid& grid, const Shard& shard, std::vector<SweepRow> existing,
+                     bool need_extra = false);
 
 struct SweepRunOptions {
   unsigned jobs = 0;  // 0 = hardware threads
