@@ -15,7 +15,7 @@ import math
 import os
 import sys
 
-LOWER_IS_BETTER = {"amotp", "motp", "ml", "faf", "fp", "fn", "ids", "frag", "tid", "lgd"}
+LOWER_IS_BETTER = {"amotp", "motp", "ml", "faf", "fp", "fn", "ids", "frag", "tid", "lgd", "idfp", "idfn"}
 
 
 def read_rows(sweep_dir):
