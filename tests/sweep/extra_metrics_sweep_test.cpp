@@ -134,6 +134,36 @@ TEST(ResultsFilesWithExtraMetrics, RowsRoundTripAndTheCsvGainsColumnsOnlyWhenARo
   EXPECT_NE(line.find(",nan,nan,nan"), std::string::npos) << line;
 }
 
+TEST(SweepPlanWithExtraMetrics, RowsWithoutThemRunAgainAndStayUntilReplaced) {
+  const auto grid = make_grid(*tracking::preset("cbmot-score"), {parse_axis("decay=0.1,0.2,0.3")}, 100);
+  std::vector<SweepRow> existing;
+  for (std::uint64_t i = 0; i < 2; ++i) {
+    SweepRow r = row_with_hota(i, 0.5, 1);
+    r.config = tracking::to_json(grid.config(i));
+    r.params = grid.parameters(i);
+    existing.push_back(r);
+  }
+  existing[1].extra.reset();
+  const auto plain = plan_sweep(grid, Shard{}, existing);
+  EXPECT_EQ(plain.todo, (std::vector<std::uint64_t>{2}));
+  EXPECT_EQ(plain.done.size(), 2u);
+  EXPECT_TRUE(plain.stale.empty());
+  const auto plan = plan_sweep(grid, Shard{}, existing, true);
+  EXPECT_EQ(plan.todo, (std::vector<std::uint64_t>{1, 2}));
+  ASSERT_EQ(plan.done.size(), 1u);
+  EXPECT_EQ(plan.done[0].index, 0u);
+  ASSERT_EQ(plan.stale.size(), 1u);  // written back by a checkpoint until row 1 is run again
+  EXPECT_EQ(plan.stale[0].index, 1u);
+  EXPECT_TRUE(plan.foreign.empty());
+  // Once the new row exists, merging keeps it and drops the stale one.
+  SweepRow fresh = existing[1];
+  fresh.extra = row_with_hota(1, 0.75, 1).extra;
+  const auto merged = merge_rows({fresh, plan.stale[0]});
+  ASSERT_EQ(merged.size(), 1u);
+  ASSERT_TRUE(merged[0].extra);
+  EXPECT_EQ(merged[0].extra->means[kExtraHota], 0.75);
+}
+
 TEST(SweepWithExtraMetrics, RankingByHotaPicksTheRowWhoseDirectEvalHotaIsHighest) {
   const auto out = fresh_dir("hota_best");
   const auto r =
