@@ -1,5 +1,6 @@
 #include "scoretrack/tracking/kalman/kalman_config.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -73,13 +74,8 @@ double number_value(const ClassParams& p, const NumberKey& k) {
 }
 
 std::string range_text(const NumberKey& k) {
-  auto text = [](double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", x);
-    return std::string(buf);
-  };
-  const std::string hi = k.hi >= kInf ? "inf)" : text(k.hi) + "]";
-  return (k.lo_open ? "(" : "[") + text(k.lo) + ", " + hi;
+  const std::string hi = k.hi >= kInf ? "inf)" : fmt::format("{:g}]", k.hi);
+  return fmt::format("{}{:g}, {}", k.lo_open ? '(' : '[', k.lo, hi);
 }
 
 bool in_range(double v, const NumberKey& k) {
