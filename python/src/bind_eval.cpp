@@ -11,6 +11,7 @@
 #include "convert.hpp"
 #include "log_sink.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/eval/metrics_output.hpp"
 #include "scoretrack/eval/run_evaluation.hpp"
 #include "scoretrack/io/atomic_file.hpp"
@@ -27,7 +28,7 @@ struct TrackingConfig {
     const py::dict d = serialize();
     if (name == "class_names") return py::module_::import("builtins").attr("sorted")(d["class_range"]);
     if (!d.contains(name))
-      throw py::attribute_error("'TrackingConfig' object has no attribute '" + name + "'");
+      throw py::attribute_error("'TrackingConfig' object has no attribute '" + excerpt(name) + "'");
     return d[py::str(name)];
   }
 };
@@ -189,7 +190,7 @@ max_boxes_per_sample, metric_worst, num_thresholds, tracking_names, ...), plus c
       "config_factory",
       [](const std::string& name) {
         if (name != "tracking_nips_2019")
-          throw ConfigError("config_factory: unknown configuration '" + name + "' (tracking_nips_2019)");
+          throw ConfigError("config_factory: unknown configuration '" + excerpt(name) + "' (tracking_nips_2019)");
         return TrackingConfig{eval::default_eval_config()};
       },
       py::arg("configuration_name"),

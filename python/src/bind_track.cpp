@@ -14,6 +14,7 @@
 #include "log_sink.hpp"
 #include "progress_log.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/fusion/fusion_runner.hpp"
 #include "scoretrack/io/frames.hpp"
 #include "scoretrack/tracking/track_runner.hpp"
@@ -110,7 +111,7 @@ py::dict track(py::handle detections, py::handle frames, py::handle config, py::
     for (auto [key, value] : meta.cast<py::dict>()) {
       const std::string k = key.cast<std::string>();
       tracking::check_meta_key(k, "meta ");
-      if (!PyBool_Check(value.ptr())) throw ConfigError("meta " + k + " expects True or False");
+      if (!PyBool_Check(value.ptr())) throw ConfigError("meta " + excerpt(k) + " expects True or False");
       options.meta_overrides[k] = value.ptr() == Py_True;
     }
   }

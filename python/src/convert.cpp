@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/submission_reader.hpp"
 
 namespace scoretrack::python {
@@ -109,7 +110,7 @@ nlohmann::ordered_json to_json(py::handle v, const std::string& what) {
     for (auto [key, value] : py::reinterpret_borrow<py::dict>(v)) {
       if (!PyUnicode_Check(key.ptr())) throw ConfigError(what + ": keys must be strings");
       const std::string k = key.cast<std::string>();
-      j[k] = to_json(value, what + "." + k);
+      j[k] = to_json(value, what + "." + excerpt(k));
     }
     return j;
   }
@@ -179,7 +180,7 @@ tracking::DetectionSamples detection_samples(py::handle submission, const std::s
   for (auto [key, value] : results) {
     if (!PyUnicode_Check(key.ptr())) throw InputError(source, "results", "sample tokens must be strings");
     std::string token = key.cast<std::string>();
-    auto boxes = detection_boxes(value, source, "sample " + token + ", ");
+    auto boxes = detection_boxes(value, source, "sample " + excerpt(token) + ", ");
     out.samples.emplace_back(std::move(token), std::move(boxes));
   }
   const py::dict d = py::reinterpret_borrow<py::dict>(submission);
@@ -199,11 +200,11 @@ eval::TrackingResults tracking_results(py::handle submission, const std::string&
     if (!PyUnicode_Check(key.ptr())) throw InputError(source, "results", "sample tokens must be strings");
     const std::string token = key.cast<std::string>();
     if (!PyList_Check(value.ptr()) && !PyTuple_Check(value.ptr()))
-      throw InputError(source, "sample " + token, "expected a list of boxes");
+      throw InputError(source, "sample " + excerpt(token), "expected a list of boxes");
     auto& boxes = out.samples[token];
     std::size_t index = 0;
     auto fail = [&](const std::string& what) {
-      throw InputError(source, "sample " + token + ", box " + std::to_string(index), what);
+      throw InputError(source, "sample " + excerpt(token) + ", box " + std::to_string(index), what);
     };
     for (auto item : value) {
       if (!PyDict_Check(item.ptr())) fail("a box must be a dict (JSON object)");

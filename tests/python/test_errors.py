@@ -105,3 +105,14 @@ def test_evaluation_input_errors(tmp_path, cli_tracks):
         scoretrack.TrackingEval(None, str(tmp_path / "none.json"), "val", str(tmp_path / "out"), "v1.0-trainval",
                                 str(DATA))
     assert not (tmp_path / "out").exists()
+
+
+def test_a_huge_sample_token_is_quoted_as_a_short_prefix(detections, frames):
+    bad = copy.deepcopy(detections)
+    token = first_token(bad)
+    huge = "t" * 1_000_000
+    bad["results"][huge] = [dict(bad["results"][token][0], translation=[math.nan, 0.0, 0.0])]
+    with pytest.raises(scoretrack.InputError) as e:
+        scoretrack.track(bad, frames=frames, ignore_extra_samples=True)
+    assert len(str(e.value)) < 300
+    assert "(1000000 bytes)" in str(e.value)
