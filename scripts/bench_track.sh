@@ -21,7 +21,8 @@ measure() { # label, command...
   shift
   /usr/bin/time -v "$@" 2>"$out/time.txt" >/dev/null || { cat "$out/time.txt"; exit 1; }
   awk -v l="$label" -v w="$(wall_seconds "$out/time.txt")" -v mb="$mb" -v rss="$(peak_rss_kb "$out/time.txt")" \
-    'BEGIN { printf "%-38s %7.2f s  %7.0f MB/s  %6.0f MB peak RSS\n", l, w, mb / w, rss / 1024 }'
+    -v cpu="$(cpu_seconds "$out/time.txt")" \
+    'BEGIN { printf "%-38s %7.2f s wall  %7.2f s CPU  %7.0f MB/s  %6.0f MB peak RSS\n", l, w, cpu, mb / w, rss / 1024 }'
 }
 measure "baseline: cat > /dev/null" cat "$det"
 for preset in centerpoint cbmot-count cbmot-score scoretrack; do
