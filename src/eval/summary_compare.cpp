@@ -270,13 +270,17 @@ std::string format_comparison(const SummaryFigures& fresh, const SummaryFigures&
   char head[256];
   std::snprintf(head, sizeof head, "  %-22s %-7s %12s %12s %12s\n", "", "metric", "new", "baseline", "delta");
   out.append("Overall:\n").append(head);
-  for (const auto& [metric, fv] : fresh.overall) {
+  // In the devkit's order (its table and metrics_summary.json), then the extra metrics in theirs.
+  std::vector<std::string> order(kMetricNames.begin(), kMetricNames.end());
+  order.insert(order.end(), kExtraMetricNames.begin(), kExtraMetricNames.end());
+  for (const std::string& metric : order) {
+    const auto fi = fresh.overall.find(metric);
     const auto it = baseline.overall.find(metric);
-    if (it == baseline.overall.end()) continue;
+    if (fi == fresh.overall.end() || it == baseline.overall.end()) continue;
     std::string extra;
     for (const Check& c : checks)
       if (c.metric == metric) extra = c.passed ? "  [ok]" : "  [FAIL: tolerance " + fmt(c.allowed) + "]";
-    append_row(out, "all", metric, fv, it->second, extra);
+    append_row(out, "all", metric, fi->second, it->second, extra);
   }
   // Per class and per scene: the checked metrics (or AMOTA and MOTA when none).
   std::vector<std::string> shown;

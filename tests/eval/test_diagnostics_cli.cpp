@@ -232,6 +232,23 @@ TEST(Compare, PassesWithinToleranceAndWritesJunit) {
   EXPECT_NE(xml.find("name=\"amota\""), std::string::npos);
 }
 
+TEST(Compare, ListsTheOverallMetricsInTheDevkitsOrder) {
+  TempDir dir;
+  write_summary(dir.path() / "new" / "metrics_summary.json", 0.700, 0.600, 104);
+  write_summary(dir.path() / "base" / "metrics_summary.json", 0.703, 0.600, 100);
+  const CliRun r = run("compare " + (dir.path() / "new" / "metrics_summary.json").string() + " " +
+                           (dir.path() / "base" / "metrics_summary.json").string(),
+                       dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::size_t last = 0;
+  for (const auto m : kMetricNames) {
+    const std::size_t at = r.out.find("all                    " + std::string(m) + " ");
+    ASSERT_NE(at, std::string::npos) << m << "\n" << r.out;
+    EXPECT_GT(at, last) << m << " is out of the devkit's order:\n" << r.out;
+    last = at;
+  }
+}
+
 TEST(Compare, FailsBeyondToleranceWithStatusOne) {
   TempDir dir;
   write_summary(dir.path() / "new" / "metrics_summary.json", 0.690, 0.610, 106);
