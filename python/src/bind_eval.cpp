@@ -190,7 +190,8 @@ max_boxes_per_sample, metric_worst, num_thresholds, tracking_names, ...), plus c
       "config_factory",
       [](const std::string& name) {
         if (name != "tracking_nips_2019")
-          throw ConfigError("config_factory: unknown configuration '" + excerpt(name) + "' (tracking_nips_2019)");
+          throw ConfigError("config_factory: unknown configuration '" + excerpt(name) +
+                            "' (tracking_nips_2019)");
         return TrackingConfig{eval::default_eval_config()};
       },
       py::arg("configuration_name"),
