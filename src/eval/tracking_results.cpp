@@ -1,7 +1,16 @@
 #include "scoretrack/eval/tracking_results.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <limits>
+#include <optional>
+#include <span>
+#include <thread>
 
+#include "parallel_for.hpp"
+#include "scoretrack/core/bounded_queue.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/submission_reader.hpp"
@@ -60,7 +69,9 @@ void validate_tracking_results(const TrackingResults& results, const GroundTruth
   if (total == 0) throw InputError(source, "results", "the results contain no box at all");
 }
 
-TrackingResults read_tracking_submission(const std::filesystem::path& path) {
+namespace {
+
+io::SubmissionReaderOptions tracking_reader_options() {
   io::SubmissionReaderOptions opts;
   opts.kind = io::SubmissionKind::tracking;
   // What the devkit accepts: it never looks at sizes or rotations, and allows a non-finite velocity.
@@ -68,29 +79,134 @@ TrackingResults read_tracking_submission(const std::filesystem::path& path) {
   opts.reject_negative_sizes = false;
   opts.reject_beyond_float32 = false;
   opts.allow_non_finite_velocity = true;
-  io::SubmissionReader reader(path, opts);
-  const std::string source = path.string();
-  if (!reader.meta_json()) throw InputError(source, "meta", "missing \"meta\" object");
-  TrackingResults results;
-  results.meta_json = *reader.meta_json();
-  results.samples.reserve(reader.samples().size());
-  for (const auto& slice : reader.samples()) {
-    const auto boxes = reader.read(slice);
-    auto& out = results.samples[slice.token];
-    out.resize(boxes.size());
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
-      const auto& b = boxes[i];
-      TrackBox& t = out[i];
-      t.translation = b.translation;
-      t.size = b.size;
-      t.rotation = b.rotation;
-      t.velocity = b.velocity;
-      t.tracking_id.assign(b.tracking_id);
-      t.num_pts = b.num_pts;
-      t.name = b.name;
-      t.score = b.score;
-    }
+  return opts;
+}
+
+// Consecutive samples' texts back to back (then the parser's padding), cut during the scan.
+struct TextBatch {
+  std::size_t index = 0;  // position in the file
+  std::vector<char> text;
+  std::vector<io::SampleSlice> samples;
+  std::vector<std::size_t> starts;  // of each sample's text in `text`
+};
+
+using SampleBoxes = std::pair<std::string, std::vector<TrackBox>>;
+
+struct ParsedBatch {
+  std::size_t index = 0;
+  std::vector<SampleBoxes> samples;
+  std::exception_ptr error;  // the first bad sample of the batch; later ones are not parsed
+};
+
+std::vector<TrackBox> to_track_boxes(std::span<const io::SubmissionBox> boxes) {
+  std::vector<TrackBox> out(boxes.size());
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const auto& b = boxes[i];
+    TrackBox& t = out[i];
+    t.translation = b.translation;
+    t.size = b.size;
+    t.rotation = b.rotation;
+    t.velocity = b.velocity;
+    t.tracking_id.assign(b.tracking_id);
+    t.num_pts = b.num_pts;
+    t.name = b.name;
+    t.score = b.score;
   }
+  return out;
+}
+
+constexpr std::size_t kBatchBytes = 1u << 20;  // small enough to stay in cache while it is parsed
+
+}  // namespace
+
+TrackingResults read_tracking_submission(const std::filesystem::path& path, unsigned threads) {
+  // The scan (this thread) cuts the file into batches of whole samples in one sequential read; workers
+  // parse them with their own parsers. Errors come out as from a serial read: a structural error of the
+  // scan first, then a missing "meta", then the first bad sample in file order.
+  const std::string source = path.string();
+  const io::SubmissionReaderOptions opts = tracking_reader_options();
+  const unsigned workers = std::min(8u, resolve_threads(threads));
+  BoundedQueue<TextBatch> batches(2 * workers);
+  BoundedQueue<std::vector<char>> free_text(4 * workers);
+  std::atomic<std::size_t> first_error{std::numeric_limits<std::size_t>::max()};
+  std::vector<std::vector<ParsedBatch>> parsed(workers);
+  std::vector<std::thread> pool;
+  pool.reserve(workers);
+  for (unsigned w = 0; w < workers; ++w) {
+    pool.emplace_back([&, w] {
+      io::SampleParser parser(source, opts);
+      while (auto batch = batches.pop()) {
+        if (batch->index > first_error.load()) continue;  // an earlier batch failed: its error wins
+        ParsedBatch out;
+        out.index = batch->index;
+        out.samples.reserve(batch->samples.size());
+        try {
+          for (std::size_t i = 0; i < batch->samples.size(); ++i) {
+            const auto& slice = batch->samples[i];
+            const auto boxes = parser.parse(batch->text.data() + batch->starts[i],
+                                            static_cast<std::size_t>(slice.length), slice);
+            out.samples.emplace_back(slice.token, to_track_boxes(boxes));
+          }
+        } catch (...) {
+          out.error = std::current_exception();
+          for (std::size_t seen = first_error.load(); out.index < seen;)
+            if (first_error.compare_exchange_weak(seen, out.index)) break;
+        }
+        free_text.try_push(std::move(batch->text));
+        parsed[w].push_back(std::move(out));
+      }
+    });
+  }
+  struct JoinOnExit {  // a failing scan stops the workers before its error propagates
+    BoundedQueue<TextBatch>& queue;
+    std::vector<std::thread>& pool;
+    ~JoinOnExit() {
+      queue.abort();
+      for (auto& t : pool)
+        if (t.joinable()) t.join();
+    }
+  } join_on_exit{batches, pool};
+
+  std::optional<io::SubmissionReader> reader;
+  {
+    TextBatch batch;
+    std::size_t next_index = 0;
+    const auto push = [&] {
+      batch.text.insert(batch.text.end(), io::SampleParser::padding(), '\0');
+      batch.index = next_index++;
+      batches.push(std::move(batch));
+      batch = TextBatch{};
+      batch.text = free_text.try_pop().value_or(std::vector<char>{});
+      batch.text.clear();
+    };
+    io::ScanVisitor visitor;
+    visitor.parse_now = [](std::string_view) { return true; };
+    visitor.on_text = [&](const io::SampleSlice& slice, std::string_view text) {
+      batch.starts.push_back(batch.text.size());
+      batch.text.insert(batch.text.end(), text.begin(), text.end());
+      batch.samples.push_back(slice);
+      if (batch.text.size() >= kBatchBytes) push();
+    };
+    reader.emplace(path, opts, visitor);
+    if (!batch.samples.empty()) push();
+  }
+  batches.close();
+  for (auto& t : pool) t.join();
+
+  if (!reader->meta_json()) throw InputError(source, "meta", "missing \"meta\" object");
+  std::vector<ParsedBatch> ordered;
+  for (auto& list : parsed)
+    for (auto& b : list) ordered.push_back(std::move(b));
+  std::sort(ordered.begin(), ordered.end(),
+            [](const ParsedBatch& a, const ParsedBatch& b) { return a.index < b.index; });
+  for (const auto& b : ordered)
+    if (b.error) std::rethrow_exception(b.error);
+
+  TrackingResults results;
+  results.meta_json = *reader->meta_json();
+  results.samples.reserve(reader->samples().size());
+  for (auto& b : ordered)
+    for (auto& [token, boxes] : b.samples) results.samples[token] = std::move(boxes);
   return results;
 }
 

@@ -226,25 +226,37 @@ class BlockScanner {
 
 }  // namespace
 
-struct SubmissionReader::Impl {
-  explicit Impl(const std::filesystem::path& path) : fd(path) {}
-  FileDescriptor fd;
-  std::unordered_map<std::string, std::size_t, StringHash, std::equal_to<>> index;
-  std::vector<char> slice;  // reused, with simdjson's padding
+struct SampleParser::State {
   simdjson::dom::parser parser;
   std::vector<SubmissionBox> boxes;
   std::string rewritten;                   // a slice with Python's NaN/Infinity tokens turned into null
   std::deque<std::string> non_string_ids;  // tracking ids given as numbers, as their JSON text
 };
 
+SampleParser::SampleParser(std::string file, SubmissionReaderOptions options)
+    : file_(std::move(file)), options_(options), state_(std::make_unique<State>()) {}
+SampleParser::SampleParser(SampleParser&&) noexcept = default;
+SampleParser& SampleParser::operator=(SampleParser&&) noexcept = default;
+SampleParser::~SampleParser() = default;
+std::size_t SampleParser::padding() { return simdjson::SIMDJSON_PADDING; }
+
+struct SubmissionReader::Impl {
+  Impl(const std::filesystem::path& path, const SubmissionReaderOptions& options)
+      : fd(path), parser(path.string(), options) {}
+  FileDescriptor fd;
+  std::unordered_map<std::string, std::size_t, StringHash, std::equal_to<>> index;
+  std::vector<char> slice;  // reused, with simdjson's padding
+  SampleParser parser;
+};
+
 SubmissionReader::SubmissionReader(std::filesystem::path path, SubmissionReaderOptions options)
-    : path_(std::move(path)), options_(options), impl_(std::make_unique<Impl>(path_)) {
+    : path_(std::move(path)), options_(options), impl_(std::make_unique<Impl>(path_, options_)) {
   scan(nullptr);
 }
 
 SubmissionReader::SubmissionReader(std::filesystem::path path, SubmissionReaderOptions options,
                                    const ScanVisitor& visitor)
-    : path_(std::move(path)), options_(options), impl_(std::make_unique<Impl>(path_)) {
+    : path_(std::move(path)), options_(options), impl_(std::make_unique<Impl>(path_, options_)) {
   scan(&visitor);
 }
 
@@ -293,8 +305,12 @@ void SubmissionReader::scan(const ScanVisitor* visitor) {
             impl_->index.emplace(token, samples_.size());
             samples_.push_back({std::move(token), start, scan.offset() - start});
             if (now) {
-              visitor->on_parsed(samples_.back(),
-                                 parse(scan.marked_data(), scan.marked_size(), samples_.back()));
+              if (visitor->on_text) {
+                visitor->on_text(samples_.back(), std::string_view(scan.marked_data(), scan.marked_size()));
+              } else {
+                visitor->on_parsed(samples_.back(), impl_->parser.parse(scan.marked_data(), scan.marked_size(),
+                                                                         samples_.back()));
+              }
               scan.clear_mark();
             }
             scan.skip_ws();
@@ -451,20 +467,19 @@ std::span<const SubmissionBox> SubmissionReader::read(const SampleSlice& sample)
   if (impl.slice.size() < len + simdjson::SIMDJSON_PADDING)
     impl.slice.resize(len + simdjson::SIMDJSON_PADDING);
   read_exact(impl.fd.get(), impl.slice.data(), sample.offset, len, path_.string());
-  return parse(impl.slice.data(), len, sample);
+  return impl.parser.parse(impl.slice.data(), len, sample);
 }
 
-// `data` must be followed by simdjson::SIMDJSON_PADDING readable bytes.
-std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::size_t len,
-                                                       const SampleSlice& sample) {
-  auto& impl = *impl_;
+std::span<const SubmissionBox> SampleParser::parse(const char* data, std::size_t len,
+                                                   const SampleSlice& sample) {
+  auto& impl = *state_;
   impl.boxes.clear();
   impl.non_string_ids.clear();
 
   const bool tracking = options_.kind == SubmissionKind::tracking;
   std::size_t box_index = 0;
   auto fail_box = [&](const std::string& what) {
-    throw InputError(path_.string(),
+    throw InputError(file_,
                      concat("sample ", excerpt(sample.token), ", box ", std::to_string(box_index)), what);
   };
 
@@ -480,7 +495,7 @@ std::span<const SubmissionBox> SubmissionReader::parse(const char* data, std::si
   }
   if (err) {
     throw InputError(
-        path_.string(),
+        file_,
         concat("sample ", excerpt(sample.token), " (array at byte ", std::to_string(sample.offset), ")"),
         std::string("malformed JSON: ") + simdjson::error_message(err));
   }

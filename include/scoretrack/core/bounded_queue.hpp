@@ -1,5 +1,5 @@
 #pragma once
-// A bounded single-producer/single-consumer hand-off between two threads. close() ends the stream
+// A bounded hand-off between threads (any number of producers and consumers). close() ends the stream
 // normally (pop drains what is left, then returns false); abort() ends it at once for both sides (push
 // returns false), so that a failing side can stop the other.
 #include <condition_variable>
@@ -34,6 +34,15 @@ class BoundedQueue {
     items_.pop_front();
     not_full_.notify_one();
     return item;
+  }
+
+  // Never blocks; false (the item is dropped) if the queue is full or aborted.
+  bool try_push(T item) {
+    std::lock_guard lock(mutex_);
+    if (aborted_ || items_.size() >= capacity_) return false;
+    items_.push_back(std::move(item));
+    not_empty_.notify_one();
+    return true;
   }
 
   // Never blocks.

@@ -40,7 +40,9 @@ TrackingResults load_tracking_results(const std::filesystem::path& path, const G
                                       const EvalConfig& cfg);
 
 // Reads every sample of a submission without the split checks (so that it can run while the ground
-// truth loads); validate_tracking_results must follow. Checks the per-box fields and "meta".
-TrackingResults read_tracking_submission(const std::filesystem::path& path);
+// truth loads); validate_tracking_results must follow. Checks the per-box fields and "meta". One
+// sequential read of the file; the samples are parsed on `threads` threads (0 = all cores) besides the
+// reading one.
+TrackingResults read_tracking_submission(const std::filesystem::path& path, unsigned threads = 0);
 
 }  // namespace scoretrack::eval

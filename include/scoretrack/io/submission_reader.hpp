@@ -61,6 +61,34 @@ struct SubmissionReaderOptions {
 struct ScanVisitor {
   std::function<bool(std::string_view token)> parse_now;
   std::function<void(const SampleSlice& sample, std::span<const SubmissionBox> boxes)> on_parsed;
+  // If set, receives the raw text of each sample parse_now accepted (its '[' to its ']', valid only during
+  // the call) instead of on_parsed, so that a SampleParser can parse it elsewhere, e.g. on another thread.
+  std::function<void(const SampleSlice& sample, std::string_view text)> on_text;
+};
+
+// The per-sample parsing of SubmissionReader::read(), on its own so that several threads can parse slices
+// cut by one scan: one parser per thread. Errors name `file`, the sample token and the box index.
+class SampleParser {
+ public:
+  SampleParser(std::string file, SubmissionReaderOptions options);
+  SampleParser(const SampleParser&) = delete;
+  SampleParser& operator=(const SampleParser&) = delete;
+  SampleParser(SampleParser&&) noexcept;
+  SampleParser& operator=(SampleParser&&) noexcept;
+  ~SampleParser();
+
+  // `data` must be followed by simdjson::SIMDJSON_PADDING (64) readable bytes. The boxes (and their
+  // tracking ids) stay valid until the next call.
+  std::span<const SubmissionBox> parse(const char* data, std::size_t size, const SampleSlice& sample);
+
+  // The readable bytes `data` needs after its end.
+  static std::size_t padding();
+
+ private:
+  struct State;
+  std::string file_;
+  SubmissionReaderOptions options_;
+  std::unique_ptr<State> state_;
 };
 
 // The value checks applied to every box once its fields are read (shared with in-memory inputs): a
@@ -103,7 +131,6 @@ class SubmissionReader {
  private:
   struct Impl;
   void scan(const ScanVisitor* visitor);
-  std::span<const SubmissionBox> parse(const char* data, std::size_t size, const SampleSlice& sample);
   std::filesystem::path path_;
   SubmissionReaderOptions options_;
   std::uint64_t file_size_ = 0;
