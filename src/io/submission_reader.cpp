@@ -238,7 +238,9 @@ SampleParser::SampleParser(std::string file, SubmissionReaderOptions options)
 SampleParser::SampleParser(SampleParser&&) noexcept = default;
 SampleParser& SampleParser::operator=(SampleParser&&) noexcept = default;
 SampleParser::~SampleParser() = default;
-std::size_t SampleParser::padding() { return simdjson::SIMDJSON_PADDING; }
+std::size_t SampleParser::padding() {
+  return simdjson::SIMDJSON_PADDING;
+}
 
 struct SubmissionReader::Impl {
   Impl(const std::filesystem::path& path, const SubmissionReaderOptions& options)
@@ -308,8 +310,8 @@ void SubmissionReader::scan(const ScanVisitor* visitor) {
               if (visitor->on_text) {
                 visitor->on_text(samples_.back(), std::string_view(scan.marked_data(), scan.marked_size()));
               } else {
-                visitor->on_parsed(samples_.back(), impl_->parser.parse(scan.marked_data(), scan.marked_size(),
-                                                                         samples_.back()));
+                visitor->on_parsed(samples_.back(), impl_->parser.parse(scan.marked_data(),
+                                                                        scan.marked_size(), samples_.back()));
               }
               scan.clear_mark();
             }
@@ -479,8 +481,8 @@ std::span<const SubmissionBox> SampleParser::parse(const char* data, std::size_t
   const bool tracking = options_.kind == SubmissionKind::tracking;
   std::size_t box_index = 0;
   auto fail_box = [&](const std::string& what) {
-    throw InputError(file_,
-                     concat("sample ", excerpt(sample.token), ", box ", std::to_string(box_index)), what);
+    throw InputError(file_, concat("sample ", excerpt(sample.token), ", box ", std::to_string(box_index)),
+                     what);
   };
 
   // The DOM of one sample (a few hundred kB at most); simdjson picks the best kernel at run time.
