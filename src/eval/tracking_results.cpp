@@ -130,30 +130,36 @@ TrackingResults read_tracking_submission(const std::filesystem::path& path, unsi
   BoundedQueue<std::vector<char>> free_text(4 * workers);
   std::atomic<std::size_t> first_error{std::numeric_limits<std::size_t>::max()};
   std::vector<std::vector<ParsedBatch>> parsed(workers);
+  std::vector<std::exception_ptr> worker_errors(workers);
   std::vector<std::thread> pool;
   pool.reserve(workers);
   for (unsigned w = 0; w < workers; ++w) {
     pool.emplace_back([&, w] {
-      io::SampleParser parser(source, opts);
-      while (auto batch = batches.pop()) {
-        if (batch->index > first_error.load()) continue;  // an earlier batch failed: its error wins
-        ParsedBatch out;
-        out.index = batch->index;
-        out.samples.reserve(batch->samples.size());
-        try {
-          for (std::size_t i = 0; i < batch->samples.size(); ++i) {
-            const auto& slice = batch->samples[i];
-            const auto boxes = parser.parse(batch->text.data() + batch->starts[i],
-                                            static_cast<std::size_t>(slice.length), slice);
-            out.samples.emplace_back(slice.token, to_track_boxes(boxes));
+      try {
+        io::SampleParser parser(source, opts);
+        while (auto batch = batches.pop()) {
+          if (batch->index > first_error.load()) continue;  // an earlier batch failed: its error wins
+          ParsedBatch out;
+          out.index = batch->index;
+          out.samples.reserve(batch->samples.size());
+          try {
+            for (std::size_t i = 0; i < batch->samples.size(); ++i) {
+              const auto& slice = batch->samples[i];
+              const auto boxes = parser.parse(batch->text.data() + batch->starts[i],
+                                              static_cast<std::size_t>(slice.length), slice);
+              out.samples.emplace_back(slice.token, to_track_boxes(boxes));
+            }
+          } catch (const InputError&) {
+            out.error = std::current_exception();
+            for (std::size_t seen = first_error.load(); out.index < seen;)
+              if (first_error.compare_exchange_weak(seen, out.index)) break;
           }
-        } catch (...) {
-          out.error = std::current_exception();
-          for (std::size_t seen = first_error.load(); out.index < seen;)
-            if (first_error.compare_exchange_weak(seen, out.index)) break;
+          free_text.try_push(std::move(batch->text));
+          parsed[w].push_back(std::move(out));
         }
-        free_text.try_push(std::move(batch->text));
-        parsed[w].push_back(std::move(out));
+      } catch (...) {  // out of memory: the scan goes on without workers, the error is rethrown after it
+        worker_errors[w] = std::current_exception();
+        batches.abort();
       }
     });
   }
@@ -192,6 +198,8 @@ TrackingResults read_tracking_submission(const std::filesystem::path& path, unsi
   }
   batches.close();
   for (auto& t : pool) t.join();
+  for (const auto& e : worker_errors)
+    if (e) std::rethrow_exception(e);
 
   if (!reader->meta_json()) throw InputError(source, "meta", "missing \"meta\" object");
   std::vector<ParsedBatch> ordered;
