@@ -212,6 +212,14 @@ ParameterGrid make_grid(tracking::TrackerConfig base, std::vector<GridAxis> axes
     if (!seen.insert(a.name).second)
       throw ConfigError("grid: parameter " + excerpt(a.name) + " is given twice");
     if (a.values.empty()) throw ConfigError("grid: parameter " + excerpt(a.name) + " has no values");
+  }
+  ParameterGrid grid(base, axes);
+  // Before any value is checked: checking a million values of a grid that is refused anyway takes long.
+  if (grid.size() > max_configs) {
+    throw ConfigError("grid has " + std::to_string(grid.size()) +
+                      " configurations, more than --max-configs " + std::to_string(max_configs));
+  }
+  for (const auto& a : grid.axes()) {
     std::set<std::string> distinct;
     for (const auto& v : a.values) {
       if (!distinct.insert(v).second)
@@ -223,11 +231,6 @@ ParameterGrid make_grid(tracking::TrackerConfig base, std::vector<GridAxis> axes
         throw ConfigError(concat("grid: ", excerpt(a.name), "=", excerpt(v), ": ", e.what()));
       }
     }
-  }
-  ParameterGrid grid(std::move(base), std::move(axes));
-  if (grid.size() > max_configs) {
-    throw ConfigError("grid has " + std::to_string(grid.size()) +
-                      " configurations, more than --max-configs " + std::to_string(max_configs));
   }
   return grid;
 }

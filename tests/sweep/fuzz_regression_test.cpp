@@ -36,4 +36,25 @@ TEST(FuzzRegression, GridFileIntegerBeyondLongLongIsAConfigErrorNotAFloatCastOve
       scoretrack::ConfigError);
 }
 
+TEST(FuzzRegression, AGridOverTheLimitIsRefusedBeforeItsValuesAreChecked) {
+  // max_age=2:40:1, min_hits=1,2, deletion=0:1e-1:2.5e-7 (31 million configurations): every one of the
+  // 400 001 deletion values was checked against the base config before the size was (a fuzz timeout).
+  // Now the size comes first, so a bad value in such a grid is not even looked at.
+  const auto tracker = *scoretrack::tracking::preset("cbmot-score");
+  try {
+    scoretrack::sweep::make_grid(
+        tracker,
+        {scoretrack::sweep::parse_axis("max_age=2:40:1"), scoretrack::sweep::parse_axis("min_hits=1,2"),
+         scoretrack::sweep::parse_axis("deletion=0:1e-1:2.5e-7"),
+         scoretrack::sweep::parse_axis("decay=0.1,-5")},
+        10000);
+    FAIL() << "the grid was accepted";
+  } catch (const scoretrack::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than --max-configs 10000"), std::string::npos) << e.what();
+  }
+  // Within the limit, the bad value is still found.
+  EXPECT_THROW(scoretrack::sweep::make_grid(tracker, {scoretrack::sweep::parse_axis("decay=0.1,-5")}, 10000),
+               scoretrack::ConfigError);
+}
+
 }  // namespace
