@@ -4,16 +4,18 @@
   render_scene.py EVENTS --scene NAME [--class car] [--frames A:B] [--trail 5] [--out DIR]
 
 Per frame (DIR/<scene>_<index>.png, 800 x 800 px, centred on the ego within the largest class range
-shown): GT boxes as black squares, predictions as dots coloured by track id with the track's trail over
-the last --trail frames, each event as the evaluation counted it at the class's best-MOTA threshold:
-TP (grey link from GT to its track), FP (red ring), FN (red cross on the GT), ID switch (magenta star and
-link). Plus DIR/<scene>_summary.png (1000 x 1000 px, map coordinates): every predicted track over the
+shown): GT boxes as black rectangles, predicted boxes filled in the colour of their track id with the
+track's trail over the last --trail frames (both oriented, a tick from the centre to the front; files of
+format /1, without box sizes, get a square and a dot), each event as the evaluation counted it at the
+class's best-MOTA threshold: TP (grey link from GT to its track), FP (red ring), FN (red cross on the GT
+and a red outline), ID switch (magenta star and link). Plus DIR/<scene>_summary.png (1000 x 1000 px, map coordinates): every predicted track over the
 scene, GT tracks in grey, the misses and the id switches marked. --frames A:B takes frames A to B-1.
 
 Needs matplotlib (Debian: apt-get install python3-matplotlib; that one belongs to /usr/bin/python3).
 """
 import argparse
 import json
+import math
 import os
 import sys
 import zlib
@@ -21,6 +23,18 @@ import zlib
 
 def track_color(cmap, track):
     return cmap(zlib.crc32(track.encode()) % 20 / 19.0)
+
+
+def footprint(e, prefix, ex, ey):
+    """The box's corners and its front tick relative to the ego, or None without the box keys (format /1)."""
+    if prefix + "_wl" not in e:
+        return None
+    x, y = e[prefix + "_xy"][0] - ex, e[prefix + "_xy"][1] - ey
+    w, l = e[prefix + "_wl"]
+    c, s = math.cos(e[prefix + "_yaw"]), math.sin(e[prefix + "_yaw"])
+    corners = [(x + c * dx - s * dy, y + s * dx + c * dy)
+               for dx, dy in ((l / 2, w / 2), (-l / 2, w / 2), (-l / 2, -w / 2), (l / 2, -w / 2))]
+    return corners, [(x, y), (x + c * l / 2, y + s * l / 2)]
 
 
 def parse_frames(text, count):
@@ -50,7 +64,9 @@ def main():
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        from matplotlib.collections import LineCollection, PolyCollection
         from matplotlib.lines import Line2D
+        from matplotlib.patches import Patch
     except ImportError:
         sys.exit("render_scene.py: matplotlib is missing for %s; install it with: apt-get install "
                  "python3-matplotlib" % sys.executable)
@@ -81,22 +97,32 @@ def main():
             if "track" in e:
                 history.setdefault(e["track"], []).append((frame["index"], *e["track_xy"]))
 
-    legend = [Line2D([], [], marker="s", ls="", mfc="none", mec="k", label="GT"),
-              Line2D([], [], marker="o", ls="", color="tab:blue", label="track (colour = id)"),
+    legend = [Patch(fc="none", ec="k", label="GT box"),
+              Patch(fc=track_color(cmap, "legend")[:3] + (0.6,), ec=track_color(cmap, "legend"),
+                    label="predicted box (colour = track id)"),
               Line2D([], [], color="0.5", label="TP"),
               Line2D([], [], marker="o", ls="", mfc="none", mec="red", ms=11, label="FP"),
-              Line2D([], [], marker="x", ls="", color="red", label="FN"),
+              Line2D([], [], marker="x", ls="", color="red", label="FN (GT box in red)"),
               Line2D([], [], marker="*", ls="", color="magenta", ms=12, label="ID switch")]
     written = 0
     for frame in frames[start:stop]:
         ex, ey = frame["ego_xy"]
         fig, ax = plt.subplots(figsize=(8, 8))
         counts = {"match": 0, "switch": 0, "fp": 0, "fn": 0}
+        # Boxes are collected and drawn as one collection per kind (many boxes, one draw call each).
+        gt_boxes, gt_edges, track_boxes, track_faces, ticks, tick_colors = [], [], [], [], [], []
         for e in events(frame):
             counts[e["type"]] += 1
             if "gt_xy" in e:
                 gx, gy = e["gt_xy"][0] - ex, e["gt_xy"][1] - ey
-                ax.plot(gx, gy, marker="s", ms=8, mfc="none", mec="k", ls="")
+                box = footprint(e, "gt", ex, ey)
+                if box:
+                    gt_boxes.append(box[0])
+                    gt_edges.append("red" if e["type"] == "fn" else "k")
+                    ticks.append(box[1])
+                    tick_colors.append("k")
+                else:
+                    ax.plot(gx, gy, marker="s", ms=8, mfc="none", mec="k", ls="")
             if "track_xy" in e:
                 px, py = e["track_xy"][0] - ex, e["track_xy"][1] - ey
                 color = track_color(cmap, e["track"])
@@ -104,16 +130,32 @@ def main():
                          if frame["index"] - args.trail <= i <= frame["index"]]
                 if len(trail) > 1:
                     ax.plot([t[0] for t in trail], [t[1] for t in trail], color=color, lw=1.5, alpha=0.7)
-                ax.plot(px, py, marker="o", ms=5, color=color, ls="")
+                box = footprint(e, "track", ex, ey)
+                if box:
+                    track_boxes.append(box[0])
+                    track_faces.append(color)
+                    ticks.append(box[1])
+                    tick_colors.append("0.25")
+                else:
+                    ax.plot(px, py, marker="o", ms=5, color=color, ls="")
             if e["type"] == "match":
-                ax.plot([gx, px], [gy, py], color="0.5", lw=1)
+                ax.plot([gx, px], [gy, py], color="0.5", lw=1, zorder=4)
             elif e["type"] == "switch":
-                ax.plot([gx, px], [gy, py], color="magenta", lw=1.5)
-                ax.plot(gx, gy, marker="*", ms=14, color="magenta", ls="")
+                ax.plot([gx, px], [gy, py], color="magenta", lw=1.5, zorder=4)
+                ax.plot(gx, gy, marker="*", ms=14, color="magenta", ls="", zorder=4)
             elif e["type"] == "fp":
-                ax.plot(px, py, marker="o", ms=11, mfc="none", mec="red", ls="")
+                ax.plot(px, py, marker="o", ms=11, mfc="none", mec="red", ls="", zorder=4)
             elif e["type"] == "fn":
-                ax.plot(gx, gy, marker="x", ms=8, color="red", ls="")
+                ax.plot(gx, gy, marker="x", ms=8, color="red", ls="", zorder=4)
+        if track_boxes:
+            faces = [c[:3] + (0.6,) for c in track_faces]  # translucent fill, opaque edge
+            ax.add_collection(PolyCollection(track_boxes, facecolors=faces, edgecolors=track_faces, lw=1.2,
+                                             zorder=2))
+        if gt_boxes:
+            ax.add_collection(PolyCollection(gt_boxes, facecolors="none", edgecolors=gt_edges, lw=1.2,
+                                             zorder=3))
+        if ticks:
+            ax.add_collection(LineCollection(ticks, colors=tick_colors, lw=1, zorder=3))
         ax.plot(0, 0, marker="^", ms=10, color="k", ls="")
         ax.add_patch(plt.Circle((0, 0), extent, fill=False, ls="--", color="0.7"))
         ax.set_xlim(-extent, extent)

@@ -23,10 +23,12 @@ void append_xy(std::string& out, double x, double y) {
   out.push_back(']');
 }
 
-struct Box {
-  const TrackPoint* p;
-  double pp;
-};
+// The footprint keys after a box's position: "<prefix>_wl": [width, length], "<prefix>_yaw": yaw.
+void append_footprint(std::string& out, const char* prefix, const BoxFootprint& b) {
+  out.append(", \"").append(prefix).append("_wl\": ");
+  append_xy(out, b.width, b.length);
+  out.append(", \"").append(prefix).append("_yaw\": ").append(python_float(b.yaw));
+}
 
 // One class of one scene at `threshold`, as ClassEvaluation::run matches it; events appended per frame.
 void class_events(const SceneTracks& scene, ObjectClass cls, std::optional<double> threshold,
@@ -36,24 +38,33 @@ void class_events(const SceneTracks& scene, ObjectClass cls, std::optional<doubl
   std::vector<std::int64_t> last_track(scene.num_gt_ids, -1);  // for the switch's previous track
   FrameEvents ev;
   std::vector<const TrackPoint*> g, p;
+  std::vector<const BoxFootprint*> gfp, pfp;
   std::vector<std::uint32_t> gids, pids;
   std::vector<double> dist;
   const std::string name(class_name(cls));
   for (std::size_t f = 0; f < scene.gt.size(); ++f) {
     g.clear();
     p.clear();
+    gfp.clear();
+    pfp.clear();
     gids.clear();
     pids.clear();
-    for (const auto& b : scene.gt[f])
+    for (std::size_t k = 0; k < scene.gt[f].size(); ++k) {
+      const TrackPoint& b = scene.gt[f][k];
       if (b.name == cls) {
         g.push_back(&b);
+        gfp.push_back(&scene.gt_footprints[f][k]);
         gids.push_back(b.id);
       }
-    for (const auto& b : scene.pred[f])
+    }
+    for (std::size_t k = 0; k < scene.pred[f].size(); ++k) {
+      const TrackPoint& b = scene.pred[f][k];
       if (b.name == cls && (!threshold || b.score >= *threshold)) {
         p.push_back(&b);
+        pfp.push_back(&scene.pred_footprints[f][k]);
         pids.push_back(b.id);
       }
+    }
     const std::size_t n = g.size(), m = p.size();
     if (n == 0 && m == 0) continue;
     dist.resize(n * m);
@@ -82,12 +93,14 @@ void class_events(const SceneTracks& scene, ObjectClass cls, std::optional<doubl
       append_json_string(out, scene.gt_id_names[gb.id]);
       out.append(", \"gt_xy\": ");
       append_xy(out, gb.x, gb.y);
+      append_footprint(out, "gt", *gfp[i]);
       if (j >= 0) {
         const TrackPoint& pb = *p[static_cast<std::size_t>(j)];
         out.append(", \"track\": ");
         append_json_string(out, scene.pred_id_names[pb.id]);
         out.append(", \"track_xy\": ");
         append_xy(out, pb.x, pb.y);
+        append_footprint(out, "track", *pfp[static_cast<std::size_t>(j)]);
         out.append(", \"score\": ").append(python_float(pb.score));
         out.append(", \"distance\": ").append(python_float(ev.gt_distance[i]));
         if (ev.gt[i] == GtEvent::switch_ && last_track[gb.id] >= 0) {
@@ -105,6 +118,7 @@ void class_events(const SceneTracks& scene, ObjectClass cls, std::optional<doubl
       append_json_string(out, scene.pred_id_names[p[j]->id]);
       out.append(", \"track_xy\": ");
       append_xy(out, p[j]->x, p[j]->y);
+      append_footprint(out, "track", *pfp[j]);
       out.append(", \"score\": ").append(python_float(p[j]->score));
       out.push_back('}');
     }
@@ -123,7 +137,7 @@ std::string event_log_json(const GroundTruth& gt, const std::vector<SceneTracks>
     evaluated[c] = std::any_of(mota.begin(), mota.end(), [](double v) { return !std::isnan(v); });
     if (evaluated[c]) thresholds[c] = mota_threshold(result.details[c]);
   }
-  std::string out = "{\n  \"format\": \"scoretrack-events/1\",\n  \"motmetrics_compat\": ";
+  std::string out = "{\n  \"format\": \"scoretrack-events/2\",\n  \"motmetrics_compat\": ";
   out.append(request.compat == MotmetricsCompat::v1_4 ? "\"1.4\"" : "\"1.1\"");
   out.append(",\n  \"dist_th_tp\": ").append(python_float(cfg.dist_th_tp));
   out.append(",\n  \"classes\": {");
@@ -144,8 +158,9 @@ std::string event_log_json(const GroundTruth& gt, const std::vector<SceneTracks>
     if (!request.scenes.empty() &&
         std::find(request.scenes.begin(), request.scenes.end(), st.name) == request.scenes.end())
       continue;
-    if (st.gt_id_names.size() != st.num_gt_ids || st.pred_id_names.size() != st.num_pred_ids)
-      throw Error("event log: scene tracks were built without id names");
+    if (st.gt_id_names.size() != st.num_gt_ids || st.pred_id_names.size() != st.num_pred_ids ||
+        st.gt_footprints.size() != st.gt.size() || st.pred_footprints.size() != st.pred.size())
+      throw Error("event log: scene tracks were built without the event details");
     std::vector<std::string> frame_events(st.gt.size());
     for (std::size_t c = 0; c < kNumTrackingClasses; ++c)
       if (evaluated[c])

@@ -87,25 +87,37 @@ bool in_any_rack(const Vec3& t, ObjectClass c, const std::vector<RackBox>& racks
   return false;
 }
 
+// Size and rotation of a box, carried beside the WorkBox only for the events file.
+struct Shape {
+  Vec3 size;
+  Quat rotation;
+};
+using ShapeFrames = std::vector<std::vector<Shape>>;
+
 // The devkit's interpolate_tracks on one scene: frames[t] gets, appended at its end, a box for every
 // id whose span covers t without a box at t. The right weight is (t_R - t) / (t_R - t_L), as written
-// in the devkit (mirrored for holes longer than one frame).
-void interpolate(std::vector<std::vector<WorkBox>>& frames, const std::vector<std::int64_t>& ts) {
+// in the devkit (mirrored for holes longer than one frame). `shapes` (optional, parallel to `frames`)
+// gets the interpolated sizes (the same weights) and rotations (slerp at the same weight).
+void interpolate(std::vector<std::vector<WorkBox>>& frames, const std::vector<std::int64_t>& ts,
+                 ShapeFrames* shapes) {
   struct Entry {
-    std::size_t frame;
+    std::uint32_t frame;
+    std::uint32_t pos;  // index in its frame (32-bit: the entry stays as small as without it)
     WorkBox box;
   };
   std::vector<std::vector<Entry>> by_id;  // in order of first appearance
   std::unordered_map<std::uint32_t, std::size_t> slot;
   for (std::size_t f = 0; f < frames.size(); ++f) {
-    for (const auto& b : frames[f]) {
+    for (std::size_t i = 0; i < frames[f].size(); ++i) {
+      const WorkBox& b = frames[f][i];
       const auto [it, inserted] = slot.try_emplace(b.id, by_id.size());
       if (inserted) by_id.emplace_back();
-      by_id[it->second].push_back({f, b});
+      by_id[it->second].push_back({static_cast<std::uint32_t>(f), static_cast<std::uint32_t>(i), b});
     }
   }
   // Loop order of the devkit: timestamps outer, ids inner; collecting per frame keeps that order.
   std::vector<std::vector<WorkBox>> added(frames.size());
+  ShapeFrames added_shapes(shapes ? frames.size() : 0);
   for (const auto& entries : by_id) {
     const std::size_t first = entries.front().frame, last = entries.back().frame;
     std::size_t k = 0;  // first entry with frame > t
@@ -124,11 +136,29 @@ void interpolate(std::vector<std::vector<WorkBox>>& frames, const std::vector<st
       nb.id = right.box.id;
       nb.name = right.box.name;
       added[t].push_back(nb);
+      if (shapes) {
+        const Shape& ls = (*shapes)[left.frame][left.pos];
+        const Shape& rs = (*shapes)[right.frame][right.pos];
+        Shape ns;
+        for (int c = 0; c < 3; ++c) ns.size[c] = (1.0 - r) * ls.size[c] + r * rs.size[c];
+        ns.rotation = quaternion_slerp(ls.rotation, rs.rotation, r);
+        added_shapes[t].push_back(ns);
+      }
     }
   }
   for (std::size_t f = 0; f < frames.size(); ++f) {
     frames[f].insert(frames[f].end(), added[f].begin(), added[f].end());
+    if (shapes) (*shapes)[f].insert((*shapes)[f].end(), added_shapes[f].begin(), added_shapes[f].end());
   }
+}
+
+std::vector<std::vector<BoxFootprint>> to_footprints(const ShapeFrames& frames) {
+  std::vector<std::vector<BoxFootprint>> out(frames.size());
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    out[f].reserve(frames[f].size());
+    for (const auto& s : frames[f]) out[f].push_back({s.size[0], s.size[1], quaternion_yaw(s.rotation)});
+  }
+  return out;
 }
 
 std::vector<std::vector<TrackPoint>> to_points(const std::vector<std::vector<WorkBox>>& frames) {
@@ -156,6 +186,53 @@ bool point_in_box(const Vec3& point, const Vec3& center, const Vec3& size_wlh, c
 
 namespace {
 
+double dot4(const Quat& a, const Quat& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+}
+
+// pyquaternion's _fast_normalise: unchanged when unit within 1e-14 (is_unit) or zero; Pade
+// approximation of the norm when close to one.
+Quat fast_normalise(Quat q) {
+  const double mag2 = dot4(q, q);
+  if (std::fabs(1.0 - mag2) < 1e-14 || mag2 == 0.0) return q;
+  const double mag = std::fabs(1.0 - mag2) < 2.107342e-08 ? (1.0 + mag2) / 2.0 : std::sqrt(mag2);
+  for (double& c : q) c /= mag;
+  return q;
+}
+
+}  // namespace
+
+Quat quaternion_slerp(const Quat& q0_in, const Quat& q1_in, double amount) {
+  Quat q0 = fast_normalise(q0_in);
+  const Quat q1 = fast_normalise(q1_in);
+  amount = std::clamp(amount, 0.0, 1.0);
+  double d = dot4(q0, q1);
+  if (d < 0.0) {  // the shorter way round
+    for (double& c : q0) c = -c;
+    d = -d;
+  }
+  Quat qr;
+  if (d > 0.9995) {
+    for (int c = 0; c < 4; ++c) qr[c] = q0[c] + amount * (q1[c] - q0[c]);
+    return fast_normalise(qr);
+  }
+  const double theta_0 = std::acos(d);
+  const double sin_theta_0 = std::sin(theta_0);
+  const double theta = theta_0 * amount;
+  const double sin_theta = std::sin(theta);
+  const double s0 = std::cos(theta) - d * sin_theta / sin_theta_0;
+  const double s1 = sin_theta / sin_theta_0;
+  for (int c = 0; c < 4; ++c) qr[c] = s0 * q0[c] + s1 * q1[c];
+  return fast_normalise(qr);
+}
+
+double quaternion_yaw(const Quat& q) {
+  const Rotation r = rotation_matrix(q);  // the map direction of the box's x axis: r * (1, 0, 0)
+  return std::atan2(r[1][0], r[0][0]);
+}
+
+namespace {
+
 void add_counts(FilterCounts& into, const FilterCounts& c) {
   into.total += c.total;
   into.after_range += c.after_range;
@@ -165,7 +242,7 @@ void add_counts(FilterCounts& into, const FilterCounts& c) {
 }
 
 SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results, const EvalConfig& cfg,
-                            FilterCounts& gc, FilterCounts& pc, bool keep_id_names) {
+                            FilterCounts& gc, FilterCounts& pc, bool event_details) {
   static const std::vector<TrackBox> kNoBoxes;
   SceneTracks st;
   st.token = scene.token;
@@ -173,6 +250,7 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
   const std::size_t nf = scene.samples.size();
   st.timestamps.resize(nf);
   std::vector<std::vector<WorkBox>> gframes(nf), pframes(nf);
+  ShapeFrames gshapes(event_details ? nf : 0), pshapes(event_details ? nf : 0);
   Interner gt_ids, pred_ids;
   for (std::size_t f = 0; f < nf; ++f) {
     const GtSample& s = scene.samples[f];
@@ -190,6 +268,7 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
       if (in_any_rack(b.translation, b.name, s.racks)) continue;
       ++gc.after_racks;
       gframes[f].push_back({b.translation[0], b.translation[1], -1.0, gt_ids.id(b.instance_token), b.name});
+      if (event_details) gshapes[f].push_back({b.size, b.rotation});
     }
     const auto it = results.samples.find(s.token);
     const auto& preds = it == results.samples.end() ? kNoBoxes : it->second;
@@ -203,6 +282,7 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
       if (in_any_rack(b.translation, b.name, s.racks)) continue;
       ++pc.after_racks;
       pframes[f].push_back({b.translation[0], b.translation[1], b.score, pred_ids.id(b.tracking_id), b.name});
+      if (event_details) pshapes[f].push_back({b.size, b.rotation});
     }
   }
   // Track scores: numpy mean of each id's surviving boxes in the scene (regardless of class).
@@ -215,17 +295,19 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
     for (auto& fr : pframes)
       for (auto& b : fr) b.score = mean[b.id];
   }
-  interpolate(gframes, st.timestamps);
-  interpolate(pframes, st.timestamps);
+  interpolate(gframes, st.timestamps, event_details ? &gshapes : nullptr);
+  interpolate(pframes, st.timestamps, event_details ? &pshapes : nullptr);
   for (const auto& fr : gframes) gc.after_interpolation += fr.size();
   for (const auto& fr : pframes) pc.after_interpolation += fr.size();
   st.gt = to_points(gframes);
   st.pred = to_points(pframes);
   st.num_gt_ids = gt_ids.size();
   st.num_pred_ids = pred_ids.size();
-  if (keep_id_names) {
+  if (event_details) {
     st.gt_id_names = gt_ids.names();
     st.pred_id_names = pred_ids.names();
+    st.gt_footprints = to_footprints(gshapes);
+    st.pred_footprints = to_footprints(pshapes);
   }
   return st;
 }
@@ -234,12 +316,12 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
 
 std::vector<SceneTracks> build_scene_tracks(const GroundTruth& gt, const TrackingResults& results,
                                             const EvalConfig& cfg, FilterCounts* gt_counts,
-                                            FilterCounts* pred_counts, unsigned threads, bool keep_id_names) {
+                                            FilterCounts* pred_counts, unsigned threads, bool event_details) {
   const std::size_t n = gt.scenes.size();
   std::vector<SceneTracks> out(n);
   std::vector<FilterCounts> gcs(n), pcs(n);
   parallel_for(n, threads, [&](std::size_t i) {
-    out[i] = build_one_scene(gt.scenes[i], results, cfg, gcs[i], pcs[i], keep_id_names);
+    out[i] = build_one_scene(gt.scenes[i], results, cfg, gcs[i], pcs[i], event_details);
   });
   FilterCounts gc, pc;
   for (std::size_t i = 0; i < n; ++i) {

@@ -140,7 +140,7 @@ TEST(EvalEvents, ListEveryMatchMissFalsePositiveAndSwitchWithPositions) {
   const CliRun r = run(eval_args(dir, "out") + " --events " + events.string(), dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(slurp(events));
-  EXPECT_EQ(j["format"], "scoretrack-events/1");
+  EXPECT_EQ(j["format"], "scoretrack-events/2");
   EXPECT_EQ(j["classes"]["car"]["threshold"].get<double>(), 0.8);
   ASSERT_EQ(j["scenes"].size(), 1u);
   const json& frames = j["scenes"][0]["frames"];
@@ -155,6 +155,11 @@ TEST(EvalEvents, ListEveryMatchMissFalsePositiveAndSwitchWithPositions) {
         EXPECT_EQ(e["track"], "c1");
         EXPECT_NEAR(e["distance"].get<double>(), 0.3, 1e-6);
         EXPECT_NEAR(e["track_xy"][0].get<double>() - e["gt_xy"][0].get<double>(), 0.3, 1e-9);
+        // The database's boxes: GT 1.8 x 4.5 m, predictions 1 x 1 m, identity rotations.
+        EXPECT_EQ(e["gt_wl"], json::array({1.8, 4.5}));
+        EXPECT_EQ(e["track_wl"], json::array({1.0, 1.0}));
+        EXPECT_EQ(e["gt_yaw"].get<double>(), 0.0);
+        EXPECT_EQ(e["track_yaw"].get<double>(), 0.0);
       }
       if (e["type"] == "switch") {
         EXPECT_EQ(e["class"], "pedestrian");

@@ -19,7 +19,7 @@ struct EventLogRequest {
   DistanceRounding rounding = DistanceRounding::openblas_avx2;
 };
 
-// `scenes` must come from build_scene_tracks(gt, ..., keep_id_names = true) and `result` from
+// `scenes` must come from build_scene_tracks(gt, ..., event_details = true) and `result` from
 // evaluate_tracks on all of them. Returns the JSON text.
 std::string event_log_json(const GroundTruth& gt, const std::vector<SceneTracks>& scenes,
                            const EvalResult& result, const EvalConfig& cfg, const EventLogRequest& request);
