@@ -211,9 +211,9 @@ std::string csv_line(const SweepRow& row, const std::vector<std::string>& param_
       }
     }
   }
-  for (const double v : row.metrics) s += "," + format_number(v);
-  for (const double v : row.class_amota) s += "," + format_number(v);
-  for (const double v : row.class_mota) s += "," + format_number(v);
+  for (const double v : row.metrics) s.append(1, ',').append(format_number(v));
+  for (const double v : row.class_amota) s.append(1, ',').append(format_number(v));
+  for (const double v : row.class_mota) s.append(1, ',').append(format_number(v));
   if (extra_columns) {
     const ExtraRowMetrics none = [] {
       ExtraRowMetrics m;
@@ -223,9 +223,9 @@ std::string csv_line(const SweepRow& row, const std::vector<std::string>& param_
       return m;
     }();
     const ExtraRowMetrics& e = row.extra ? *row.extra : none;
-    for (const double v : e.means) s += "," + format_number(v);
-    for (const double v : e.class_hota) s += "," + format_number(v);
-    for (const double v : e.class_idf1) s += "," + format_number(v);
+    for (const double v : e.means) s.append(1, ',').append(format_number(v));
+    for (const double v : e.class_hota) s.append(1, ',').append(format_number(v));
+    for (const double v : e.class_idf1) s.append(1, ',').append(format_number(v));
   }
   return s + "\n";
 }
