@@ -342,7 +342,7 @@ void read_frames_in_order(const std::filesystem::path& detections, const std::ve
   io::ScanVisitor visitor;
   visitor.parse_now = [&](std::string_view token) {
     if (!frame_tokens.count(token) && !options.ignore_extra_samples) {
-      throw InputError(detections.string(), "sample " + std::string(token),
+      throw InputError(detections.string(), "sample " + excerpt(token),
                        "not in the frame list (use --ignore-extra-samples to skip such samples)");
     }
     return next < frames.size() && frames[next].token == token;
