@@ -32,7 +32,27 @@ endif()
 
 # Every module is a folder; new files are picked up without editing this file.
 file(GLOB_RECURSE SCORETRACK_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-add_library(scoretrack_lib STATIC ${SCORETRACK_SOURCES})
+# Every configs/*.json, embedded: presets are taken by name from any folder (core/presets.hpp).
+file(GLOB SCORETRACK_PRESET_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/configs/*.json)
+set(SCORETRACK_PRESETS_CPP ${CMAKE_BINARY_DIR}/generated/embedded_presets.cpp)
+add_custom_command(
+  OUTPUT ${SCORETRACK_PRESETS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_SOURCE_DIR}/configs -DOUT=${SCORETRACK_PRESETS_CPP}
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_presets.cmake
+  DEPENDS ${SCORETRACK_PRESET_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_presets.cmake
+  COMMENT "Embedding configs/*.json")
+# The version, commit and build type of --version, refreshed at every build.
+set(SCORETRACK_VERSION_CPP ${CMAKE_BINARY_DIR}/generated/version_info.cpp)
+set(SCORETRACK_DEPENDENCY_VERSIONS "simdjson ${simdjson_VERSION}, nlohmann-json ${nlohmann_json_VERSION}, \
+spdlog ${spdlog_VERSION}, Eigen ${Eigen3_VERSION}")
+add_custom_target(scoretrack_version_info
+  BYPRODUCTS ${SCORETRACK_VERSION_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${SCORETRACK_VERSION_CPP}
+          -DVERSION=${PROJECT_VERSION} "-DBUILD_TYPE=${CMAKE_BUILD_TYPE}"
+          "-DDEPENDENCIES=${SCORETRACK_DEPENDENCY_VERSIONS}" -P ${CMAKE_SOURCE_DIR}/cmake/version_info.cmake
+  COMMENT "Recording the version and commit")
+add_library(scoretrack_lib STATIC ${SCORETRACK_SOURCES} ${SCORETRACK_PRESETS_CPP} ${SCORETRACK_VERSION_CPP})
+add_dependencies(scoretrack_lib scoretrack_version_info)
 target_include_directories(scoretrack_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 if(SCORETRACK_PYTHON)
   # Linked into a shared extension module. (-ffp-contract=off keeps the arithmetic the same.)
@@ -44,6 +64,38 @@ target_link_libraries(scoretrack_lib PUBLIC simdjson::simdjson nlohmann_json::nl
 file(GLOB SCORETRACK_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(scoretrack ${SCORETRACK_APP_SOURCES})
 target_link_libraries(scoretrack PRIVATE scoretrack_lib CLI11::CLI11)
+
+# The installed tool: the binary, the presets (also embedded) and the plotting scripts the binary runs,
+# where it finds them from PREFIX/bin (apps/python_script.hpp), and bash completion.
+include(GNUInstallDirs)
+install(TARGETS scoretrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${SCORETRACK_PRESET_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/scoretrack/configs)
+install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/render_curves.py ${CMAKE_SOURCE_DIR}/scripts/render_scene.py
+                 ${CMAKE_SOURCE_DIR}/scripts/plot_sweep.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/scoretrack/scripts)
+set(SCORETRACK_COMPLETION ${CMAKE_BINARY_DIR}/completion/scoretrack)
+add_custom_command(OUTPUT ${SCORETRACK_COMPLETION}
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/completion
+                   COMMAND $<TARGET_FILE:scoretrack> completion bash > ${SCORETRACK_COMPLETION}
+                   DEPENDS scoretrack
+                   COMMENT "Writing the bash completion")
+add_custom_target(scoretrack_completion ALL DEPENDS ${SCORETRACK_COMPLETION})
+install(FILES ${SCORETRACK_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+
+# cpack -G DEB: a .deb of the above; its library dependencies are found by dpkg-shlibdeps.
+set(CPACK_PACKAGE_NAME scoretrack)
+set(CPACK_PACKAGE_VENDOR "scoretrack")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "nuScenes-style 3D multi-object tracking and its evaluation")
+set(CPACK_PACKAGE_INSTALL_DIRECTORY scoretrack)
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "scoretrack developers")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The plotting options (eval --render-curves, render) run the shipped scripts with matplotlib.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-matplotlib")
+set(CPACK_STRIP_FILES ON)
+include(CPack)
 
 if(SCORETRACK_BUILD_TESTS)
   enable_testing()

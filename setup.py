@@ -17,14 +17,39 @@ class CMakeExtension(Extension):
         super().__init__(name, sources=[])
 
 
+def _progress_stream():
+    """Where CMake's progress goes: pip captures a build's output (shown with -v), so a terminal, when
+    there is one, gets it directly."""
+    try:
+        return open("/dev/tty", "w", buffering=1)
+    except OSError:
+        return None
+
+
+def _run(command, tty):
+    if tty is None:
+        subprocess.run(command, check=True)
+        return
+    with subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) as p:
+        for line in p.stdout:
+            sys.stdout.write(line)
+            tty.write(line)
+    if p.returncode:
+        raise subprocess.CalledProcessError(p.returncode, command)
+
+
 class CMakeBuild(build_ext):
     def build_extension(self, ext: Extension) -> None:
         # SCORETRACK_CMAKE_BUILD_DIR reuses a configured build tree (scripts/test.sh builds the module and
-        # the CLI there first); otherwise a Release tree under build-pip/.
+        # the CLI there first): nothing is compiled twice. Otherwise a Release tree under build-pip/, kept
+        # between installs.
         given = os.environ.get("SCORETRACK_CMAKE_BUILD_DIR")
         build_dir = Path(given).resolve() if given else Path(self.build_temp).resolve() / "cmake"
         target = Path(self.get_ext_fullpath(ext.name)).resolve()
-        if not (given and (build_dir / "CMakeCache.txt").exists()):
+        tty = _progress_stream()
+        if tty:
+            tty.write(f"scoretrack: building the extension and the CLI in {build_dir}\n")
+        if not (build_dir / "CMakeCache.txt").exists():
             configure = [
                 "cmake", "-S", str(ROOT), "-B", str(build_dir),
                 "-DCMAKE_BUILD_TYPE=Release",
@@ -34,12 +59,19 @@ class CMakeBuild(build_ext):
                 # The interpreter running the build, whatever its path.
                 f"-DPython_EXECUTABLE={sys.executable}",
             ]
-            subprocess.run(configure, check=True)
+            _run(configure, tty)
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", str(os.cpu_count() or 1))
-        subprocess.run(["cmake", "--build", str(build_dir), "--target", "_scoretrack", "-j", jobs], check=True)
+        _run(["cmake", "--build", str(build_dir), "--target", "_scoretrack", "scoretrack",
+              "scoretrack_completion", "-j", jobs], tty)
         built = next((build_dir / "python" / "scoretrack").glob("_scoretrack*.so"))
         target.parent.mkdir(parents=True, exist_ok=True)
         self.copy_file(str(built), str(target))
+        # The CLI, the presets and the plotting scripts, laid out as `cmake --install` lays out a prefix:
+        # the `scoretrack` console script and `python3 -m scoretrack` run this binary.
+        prefix = target.parent / "_prefix"
+        _run(["cmake", "--install", str(build_dir), "--prefix", str(prefix)], tty)
+        if tty:
+            tty.close()
 
 
 class BuildPy(build_py):

@@ -40,12 +40,7 @@ std::vector<std::string> comma_list(const std::string& s) {
 
 tracking::TrackerConfig fuse_config(const FuseArgs& a) {
   tracking::TrackerConfig c;
-  if (!a.config.empty()) {
-    if (auto p = tracking::preset(a.config))
-      c = *p;
-    else
-      c = tracking::load_config_file(a.config);
-  }
+  if (!a.config.empty()) c = tracking::load_config(a.config);  // a file, or else a preset name
   if (!c.fusion) {
     // Two finished tracking submissions: main.py's fusion defaults, the second file's own ids kept.
     c.fusion = fusion::FusionConfig{};

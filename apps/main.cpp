@@ -6,12 +6,16 @@
 #include <cstring>
 #include <exception>
 
+#include "command_names.hpp"
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/interrupt.hpp"
+#include "scoretrack/core/version.hpp"
 #include "signal_handling.hpp"
 
 int main(int argc, char** argv) {
+  using scoretrack::build_info;
+  using scoretrack::BuildInfo;
   // Before any thread starts, so that every thread inherits the blocked signals.
   scoretrack::app::SignalHandling signals;
   CLI::App app{"scoretrack: fast nuScenes-style 3D multi-object tracking and its evaluation"};
@@ -21,7 +25,9 @@ int main(int argc, char** argv) {
   bool quiet = false;
   app.add_flag("-v,--verbose", verbose, "Debug logging")->configurable(false);
   app.add_flag("-q,--quiet", quiet, "Only warnings and errors")->configurable(false);
-  app.set_version_flag("--version-info", "scoretrack 0.1.0");
+  const BuildInfo build = build_info();
+  app.set_version_flag("-V,--version", fmt::format("scoretrack {} (commit {}, {} build; {})", build.version,
+                                                   build.commit, build.build_type, build.dependencies));
 
   scoretrack::app::add_track_command(app);
   scoretrack::app::add_eval_command(app);
@@ -31,6 +37,9 @@ int main(int argc, char** argv) {
   scoretrack::app::add_fuse_command(app);
   scoretrack::app::add_compare_command(app);
   scoretrack::app::add_render_command(app);
+  scoretrack::app::add_presets_command(app);
+  scoretrack::app::add_completion_command(app);
+  scoretrack::app::add_help_command(app);
 
   // Logging goes to stderr so that stdout stays usable for tables and --dump-config.
   auto logger = spdlog::stderr_color_mt("scoretrack");
@@ -47,11 +56,14 @@ int main(int argc, char** argv) {
     return 128 + s;
   };
   try {
+    // A mistyped command is named, with the nearest real one (CLI11 would say "A subcommand is required").
+    if (const std::string command = scoretrack::app::command_argument(argc, argv); !command.empty())
+      scoretrack::app::check_command_name(app, command);
     app.parse(argc, argv);
   } catch (const scoretrack::Interrupted&) {
     return interrupted();
   } catch (const CLI::ParseError& e) {
-    // --help and --version-info exit 0; every command-line mistake is "bad parameters" (2), on one line.
+    // --help and --version exit 0; every command-line mistake is "bad parameters" (2), on one line.
     if (e.get_exit_code() == 0) return app.exit(e);
     spdlog::error("{} (see --help)", e.what());
     return 2;

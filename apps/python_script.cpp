@@ -52,15 +52,16 @@ std::filesystem::path find_script(const std::string& name) {
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    dirs.push_back(exe.parent_path().parent_path() / "scripts");
+    dirs.push_back(exe.parent_path().parent_path() / "share" / "scoretrack" / "scripts");  // installed
+    dirs.push_back(exe.parent_path().parent_path() / "scripts");  // build trees inside the checkout
     dirs.push_back(exe.parent_path() / "scripts");
   }
   for (const auto& d : dirs) {
     if (std::filesystem::is_regular_file(d / name)) return d / name;
   }
-  throw Error("scripts/" + name +
-              " not found next to the executable; set SCORETRACK_SCRIPTS_DIR to the "
-              "repository's scripts folder");
+  throw Error(name +
+              " not found in PREFIX/share/scoretrack/scripts or scripts/ beside the executable; set "
+              "SCORETRACK_SCRIPTS_DIR to the folder that holds it");
 }
 
 void require_matplotlib(const std::string& what) {

@@ -10,8 +10,9 @@ namespace scoretrack::app {
 // $SCORETRACK_PYTHON, else /usr/bin/python3 (Debian's python3-matplotlib belongs to it), else python3.
 std::string python_interpreter();
 
-// scripts/NAME: $SCORETRACK_SCRIPTS_DIR, else ../scripts or ./scripts next to the executable (build
-// trees inside the repository). Throws Error when none exists.
+// scripts/NAME: $SCORETRACK_SCRIPTS_DIR, else ../share/scoretrack/scripts next to the executable (the
+// installed layout: cmake --install, the .deb, pip), else ../scripts or ./scripts (build trees inside the
+// repository). Throws Error when none exists.
 std::filesystem::path find_script(const std::string& name);
 
 // Throws Error with the install command when the interpreter is missing or cannot import matplotlib.

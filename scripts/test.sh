@@ -23,6 +23,9 @@ rm -rf "$py_build/site"
   --no-deps --target "$py_build/site" .)
 PYTHONPATH=$py_build/site SCORETRACK_BINARY=$py_build/scoretrack \
   "$PYTHON" -m pytest -q -p no:cacheprovider "$root/tests/python"
+# The installed command three ways (cmake --install, the .deb, pip's console script), from a scratch
+# folder with the checkout hidden; the .deb is built from the same tree, installed and removed again.
+BUILD_DIR=$py_build PIP_SITE=$py_build/site PYTHON=$PYTHON "$root/scripts/test_install.sh"
 # A short run of every fuzz target (about 30 s each, two at a time).
 "$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-30}"
 

@@ -3,7 +3,8 @@
 # AMOTA, MOTA, IDS, FRAG and per-class AMOTA per config.
 # Usage: scripts/tracker_table.sh DATA_DIR CONFIG... [-- TRACK_ARGS...]
 #   DATA_DIR holds detections.json and the v1.0-trainval tables (scoretrack simulate --out DATA_DIR);
-#   CONFIG is a preset name, a config file, or LABEL=FILE_OR_PRESET[@--set,k=v,...] (extra --set flags).
+#   CONFIG is a preset name, a config file, or LABEL=FILE_OR_PRESET[@--set,k=v,...] (extra --set flags);
+#   a config with a fusion stage fuses DATA_DIR/camera_tracks.json (simulate --camera-tracks).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${SCORETRACK_BIN:-$root/build/scoretrack}
@@ -25,8 +26,12 @@ for spec in "$@"; do
     IFS=',' read -r -a kv <<<"${rest#*@}"
     for s in "${kv[@]}"; do sets+=(--set "$s"); done
   fi
+  fuse=()  # a config with a fusion stage gets the set's camera tracklets
+  if "$bin" -q track --config "$config" --dump-config | grep -q '^  "fusion"'; then
+    fuse=(--fuse "$data/camera_tracks.json")
+  fi
   "$bin" -q track --detections "$data/detections.json" --dataroot "$data" --version v1.0-trainval --split val \
-    --config "$config" "${sets[@]}" --output "$work/tracks.json"
+    --config "$config" "${sets[@]}" "${fuse[@]}" --output "$work/tracks.json"
   "$bin" -q eval --results "$work/tracks.json" --dataroot "$data" --version v1.0-trainval --split val \
     --output-dir "$work/eval" >/dev/null
   python3 - "$work/eval/metrics_summary.json" "$label" $classes <<'PY'

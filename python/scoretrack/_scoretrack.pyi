@@ -123,3 +123,11 @@ def simulate(
     samples_per_scene: int = 40,
     ois: bool = False,
 ) -> JsonDict: ...
+
+def presets() -> dict[str, dict[str, str]]:
+    """The built-in configs by name: {name: {"kind", "description", "json"}}; every config= takes the names."""
+    ...
+
+def build_info() -> dict[str, str]:
+    """{"version", "commit", "build_type", "dependencies"} of the compiled module."""
+    ...

@@ -7,5 +7,6 @@ namespace scoretrack::python {
 void bind_track(pybind11::module_& m);
 void bind_eval(pybind11::module_& m);
 void bind_sweep(pybind11::module_& m);
+void bind_presets(pybind11::module_& m);
 
 }  // namespace scoretrack::python

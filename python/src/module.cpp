@@ -12,4 +12,5 @@ PYBIND11_MODULE(_scoretrack, m) {
   scoretrack::python::bind_track(m);
   scoretrack::python::bind_eval(m);
   scoretrack::python::bind_sweep(m);
+  scoretrack::python::bind_presets(m);
 }

@@ -7,6 +7,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/presets.hpp"
 
 namespace scoretrack::eval {
 namespace {
@@ -170,18 +171,17 @@ EvalConfig default_eval_config() {
   return eval_config_from_json(nlohmann::ordered_json::parse(kTrackingNips2019), "tracking_nips_2019");
 }
 
-EvalConfig load_eval_config(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path.string() + ": cannot open config file");
+EvalConfig load_eval_config(const std::filesystem::path& name_or_path) {
+  const ConfigText config = read_config_text(name_or_path.string(), PresetKind::eval);
   nlohmann::ordered_json j;
   try {
-    j = nlohmann::ordered_json::parse(in);
+    j = nlohmann::ordered_json::parse(config.text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw ConfigError(path.string() + ": malformed JSON at byte " + std::to_string(e.byte));
+    throw ConfigError(config.source + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range
-    throw ConfigError(path.string() + ": a number is out of range");
+    throw ConfigError(config.source + ": a number is out of range");
   }
-  return eval_config_from_json(j, path.string());
+  return eval_config_from_json(j, config.source);
 }
 
 }  // namespace scoretrack::eval

@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/fusion/first_source.hpp"
 #include "scoretrack/fusion/second_source_file.hpp"
 #include "scoretrack/io/tracking_writer.hpp"
 
@@ -34,36 +35,6 @@ std::string fused_meta_json(const std::map<std::string, bool>& overrides) {
   return meta_text(meta);
 }
 
-TrackletSource::TrackletSource(const tracking::TrackerConfig& config) {
-  for (auto& c : tracking::split_by_class(config)) trackers_.emplace_back(std::move(c));
-}
-
-std::vector<FirstTracklet> TrackletSource::step(const io::Frame& frame, std::span<const Box> detections) {
-  if (frame.first) {
-    for (auto& t : trackers_) t.reset();
-    last_timestamp_ = frame.timestamp;
-  }
-  const double lag = frame.timestamp - last_timestamp_;
-  last_timestamp_ = frame.timestamp;
-  std::vector<FirstTracklet> out;
-  const std::uint64_t n = trackers_.size();
-  for (std::uint64_t k = 0; k < n; ++k) {
-    auto& tracker = trackers_[k];
-    tracker.step(detections, lag);
-    const auto& cfg = tracker.config();
-    // main.py 227: the fusion gets the tracker's whole list `ret` (matched, newborn, coasting).
-    for (const tracking::Tracklet& t : tracker.tracklets()) {
-      FirstTracklet f;
-      f.box = t.box;
-      f.ct = t.ct;
-      f.id = static_cast<std::int64_t>(n == 1 ? t.id : t.id * n + k);
-      f.writable = t.active >= cfg.min_hits && cfg.output_classes.contains(t.box.name);
-      out.push_back(f);
-    }
-  }
-  return out;
-}
-
 FusionRunStats track_and_fuse_file(const tracking::TrackerConfig& tracker, const FusionConfig& fusion,
                                    const std::filesystem::path& detections,
                                    const std::filesystem::path& camera, const std::vector<io::Frame>& frames,
@@ -78,7 +49,7 @@ FusionRunStats track_and_fuse_file(const tracking::TrackerConfig& tracker, const
       [&](const io::Frame& frame, std::span<const TrackedBox> boxes) {
         writer->write_sample(frame.token, boxes);
       });
-  TrackletSource source(tracker);
+  const std::unique_ptr<FirstSource> source = make_first_source(tracker);
   FusionRunStats stats;
   tracking::FrameReadOptions read_options;
   read_options.ignore_extra_samples = options.ignore_extra_samples;
@@ -92,7 +63,8 @@ FusionRunStats track_and_fuse_file(const tracking::TrackerConfig& tracker, const
         if (!found) ++stats.tracking.frames_without_detections;
         stats.tracking.detections_read += boxes.size();
         ++stats.tracking.frames;
-        stage.add_frame(index, source.step(frame, boxes), boxes);
+        FirstSourceFrame first = source->step(frame, boxes);
+        stage.add_frame(index, std::move(first.tracklets), first.speed_boxes);
       });
   stage.finish();
   stats.fusion = stage.stats();

@@ -7,6 +7,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/presets.hpp"
 #include "scoretrack/io/json_writer.hpp"
 
 namespace scoretrack::persist {
@@ -110,21 +111,26 @@ OisConfig load_ois_config(const std::filesystem::path& path) {
   if (!in) throw ConfigError(path.string() + ": cannot open config file");
   std::stringstream text;
   text << in.rdbuf();
+  return parse_ois_config(text.str(), path.string());
+}
+
+OisConfig parse_ois_config(std::string_view text, const std::string& source) {
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(text.str());
+    doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw ConfigError(path.string() + ": malformed JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+    throw ConfigError(source + ": malformed JSON at byte " + std::to_string(e.byte) + ": " + e.what());
   } catch (const nlohmann::json::exception& e) {
-    throw ConfigError(path.string() + ": malformed JSON: " + e.what());
+    throw ConfigError(source + ": malformed JSON: " + e.what());
   }
-  if (!doc.is_object()) throw ConfigError(path.string() + ": the config must be a JSON object");
-  const std::string where = path.string() + ": ";
+  if (!doc.is_object()) throw ConfigError(source + ": the config must be a JSON object");
+  const std::string where = source + ": ";
   OisConfig c;
   if (const auto p = doc.find("preset"); p != doc.end()) {
     const std::string name = read_string(*p, where, "preset");
     const auto base = ois_preset(name);
-    require(base.has_value(), where, "preset", "unknown preset '" + name + "' (known: ois, ois-clean)");
+    require(base.has_value(), where, "preset",
+            "unknown preset '" + excerpt(name) + "' (known: ois, ois-clean)");
     c = *base;
   }
   for (const auto& [key, value] : doc.items()) {
@@ -181,8 +187,8 @@ OisConfig load_ois_config(const std::filesystem::path& path) {
 }
 
 OisConfig load_ois_config_or_preset(const std::string& name_or_path) {
-  if (const auto p = ois_preset(name_or_path); p && !std::filesystem::exists(name_or_path)) return *p;
-  return load_ois_config(name_or_path);
+  const ConfigText config = read_config_text(name_or_path, PresetKind::ois);
+  return parse_ois_config(config.text, config.source);
 }
 
 std::string ois_config_json(const OisConfig& c) {

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/fusion/first_source.hpp"
 #include "scoretrack/fusion/fusion_runner.hpp"
 
 namespace scoretrack::sweep {
@@ -116,12 +117,12 @@ ConfigEvaluation evaluate_config(const SweepData& data, const tracking::TrackerC
   };
   // The tracker alone, or the tracker and the fusion stage (flushed at the end of every scene).
   std::optional<tracking::FrameLoop> loop;
-  std::optional<fusion::TrackletSource> source;
+  std::unique_ptr<fusion::FirstSource> source;
   std::optional<fusion::SceneFusion> stage;
   if (config.fusion) {
     if (!data.camera)
       throw ConfigError("the config has a fusion stage: give the camera tracklets (sweep --fuse)");
-    source.emplace(config);
+    source = fusion::make_first_source(config);
     stage.emplace(
         *config.fusion, static_cast<std::size_t>(config.max_boxes_per_sample), dets.frames(),
         [&](std::size_t i, std::vector<fusion::SecondTracklet>& out) {
@@ -147,10 +148,12 @@ ConfigEvaluation evaluate_config(const SweepData& data, const tracking::TrackerC
         throw Error("evaluate_config: detection frames are not in the ground truth's sample order");
       }
       dets.expand(frame, input);
-      if (stage)
-        stage->add_frame(frame, source->step(dets.frames()[frame], input), input);
-      else
+      if (stage) {
+        fusion::FirstSourceFrame first = source->step(dets.frames()[frame], input);
+        stage->add_frame(frame, std::move(first.tracklets), first.speed_boxes);
+      } else {
         loop->process(dets.frames()[frame], input, dets.found(frame));
+      }
       ++frame;
     }
     if (stage) stage->finish();

@@ -10,6 +10,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/presets.hpp"
 
 namespace scoretrack::sweep {
 namespace {
@@ -154,18 +155,17 @@ std::vector<GridAxis> axes_from_json(const nlohmann::ordered_json& j, const std:
   return axes;
 }
 
-std::vector<GridAxis> load_grid_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path.string() + ": cannot open grid file");
+std::vector<GridAxis> load_grid_file(const std::filesystem::path& name_or_path) {
+  const ConfigText grid = read_config_text(name_or_path.string(), PresetKind::grid);
   nlohmann::ordered_json j;
   try {
-    j = nlohmann::ordered_json::parse(in);
+    j = nlohmann::ordered_json::parse(grid.text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw ConfigError(path.string() + ": malformed JSON at byte " + std::to_string(e.byte));
+    throw ConfigError(grid.source + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range
-    throw ConfigError(path.string() + ": a number is out of range");
+    throw ConfigError(grid.source + ": a number is out of range");
   }
-  return axes_from_json(j, path.string());
+  return axes_from_json(j, grid.source);
 }
 
 ParameterGrid::ParameterGrid(tracking::TrackerConfig base, std::vector<GridAxis> axes)

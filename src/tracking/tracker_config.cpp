@@ -8,9 +8,11 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/presets.hpp"
 
 namespace scoretrack::tracking {
 namespace {
@@ -121,6 +123,9 @@ std::optional<TrackerConfig> preset(std::string_view name) {
     }
     return c;
   }
+  // Any other shipped tracker preset ("preset": "scoretrack").
+  if (const Preset* p = find_preset(name, PresetKind::tracker))
+    return parse_config_text(p->text, "preset " + std::string(p->name));
   return std::nullopt;
 }
 
@@ -128,7 +133,11 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
   if (!j.is_object()) throw ConfigError(source + ": a tracker config must be a JSON object");
   if (const auto p = j.find("preset"); p != j.end()) {
     const auto base = preset(text(*p, source, "preset"));
-    if (!base) bad(source, "preset", "unknown preset \"" + excerpt(p->get<std::string>()) + "\"");
+    if (!base) {
+      bad(source, "preset",
+          "unknown preset \"" + excerpt(p->get<std::string>()) +
+              "\" (known: " + preset_names(PresetKind::tracker) + ")");
+    }
     c = *base;
   }
   const nlohmann::json* per_class = nullptr;
@@ -273,18 +282,24 @@ std::vector<TrackerConfig> split_by_class(const TrackerConfig& config) {
   return out;
 }
 
-TrackerConfig load_config_file(const std::string& path, TrackerConfig base) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open config file");
+TrackerConfig parse_config_text(std::string_view text, const std::string& source, TrackerConfig base) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw ConfigError(path + ": malformed JSON at byte " + std::to_string(e.byte));
+    throw ConfigError(source + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range
-    throw ConfigError(path + ": a number is out of range");
+    throw ConfigError(source + ": a number is out of range");
   }
-  return apply_config_json(std::move(base), j, path);
+  return apply_config_json(std::move(base), j, source);
+}
+
+TrackerConfig load_config_file(const std::string& path, TrackerConfig base) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open config file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_config_text(text.str(), path, std::move(base));
 }
 
 nlohmann::json to_json(const TrackerConfig& c) {
@@ -405,7 +420,6 @@ void validate(const TrackerConfig& c) {
     validate(e.config);
   }
   if (c.tracked_classes.empty()) fail("no tracked classes");
-  if (c.fusion && c.tracker == TrackerKind::kalman) fail("the fusion stage follows the point tracker only");
   for (std::size_t i = 0; i < kNumDetectionClasses; ++i) {
     if (!(c.max_distance[i] >= 0) || !std::isfinite(c.max_distance[i])) {
       fail("max_distance." + std::string(kClassNames[i]) + " must be a finite number >= 0");
@@ -426,8 +440,8 @@ void validate(const TrackerConfig& c) {
 }
 
 TrackerConfig load_config(const std::string& name_or_path) {
-  if (auto p = preset(name_or_path)) return *p;
-  return load_config_file(name_or_path);
+  const ConfigText config = read_config_text(name_or_path, PresetKind::tracker);
+  return parse_config_text(config.text, config.source);
 }
 
 }  // namespace scoretrack::tracking

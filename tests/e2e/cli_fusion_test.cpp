@@ -92,6 +92,26 @@ TEST_F(FusionCli, FuseCombinesTwoTrackingSubmissions) {
   }
 }
 
+TEST_F(FusionCli, TrackFuseWithTheKalmanTrackerEqualsTrackThenFuseByteForByte) {
+  // The Kalman tracker hands the fusion the boxes it writes, so the one-pass pipeline and the two
+  // commands give the same file (scoretrack-fusion: the scoretrack preset, then the cbmot fusion).
+  const std::string frames = " --frames " + data() + "/frames_meta.json";
+  const auto one_pass = (tmp_.path() / "one_pass.json").string();
+  const auto kalman = (tmp_.path() / "kalman.json").string();
+  const auto two_pass = (tmp_.path() / "two_pass.json").string();
+  auto r = run("track --detections " + data() + "/detections.json" + frames +
+               " --config scoretrack-fusion --fuse " + camera() + " --output " + one_pass);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run("track --detections " + data() + "/detections.json" + frames + " --config " + kSource +
+          "/configs/scoretrack.json --output " + kalman);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run("fuse --tracks " + kalman + " --with " + camera() + frames + " --config " + kSource +
+          "/configs/scoretrack-fusion.json --output " + two_pass);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_file(one_pass), read_file(two_pass));
+  EXPECT_NE(read_file(one_pass), read_file(kalman));  // the camera changed something
+}
+
 TEST_F(FusionCli, ACameraFileMissingASampleIsBadInput) {
   std::string text = read_file(camera());
   const auto frames = nlohmann::json::parse(read_file(data() + "/frames_meta.json"));

@@ -34,8 +34,8 @@ class GoldenRegression : public ::testing::TestWithParam<const char*> {};
 
 nlohmann::json track_and_evaluate(const TempDir& dir, const std::string& preset) {
   const auto tracks = (dir.path() / ("tracks-" + preset + ".json")).string();
-  // The fusion preset fuses with the simulated camera tracker's output (data_samples/camera_tracks.json).
-  const std::string fuse = preset == "cbmot-fusion" ? " --fuse " + kData + "/camera_tracks.json" : "";
+  // The fusion presets fuse with the simulated camera tracker's output (data_samples/camera_tracks.json).
+  const std::string fuse = preset.ends_with("-fusion") ? " --fuse " + kData + "/camera_tracks.json" : "";
   const auto r = run("track --detections " + kData + "/detections.json --dataroot " + kData +
                      " --version v1.0-trainval --split val --config " + kSource + "/configs/" + preset +
                      ".json" + fuse + " --output " + tracks);
@@ -88,7 +88,7 @@ TEST_P(GoldenRegression, TrackingOutputAndMetricsEqualTheGoldens) {
 
 INSTANTIATE_TEST_SUITE_P(Presets, GoldenRegression,
                          ::testing::Values("centerpoint", "cbmot-count", "cbmot-score", "scoretrack",
-                                           "cbmot-fusion"),
+                                           "cbmot-fusion", "scoretrack-fusion"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n) c = c == '-' ? '_' : c;

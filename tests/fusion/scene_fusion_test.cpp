@@ -4,6 +4,7 @@
 
 #include "fusion_test_support.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/fusion/first_source.hpp"
 #include "scoretrack/fusion/fusion_runner.hpp"
 #include "scoretrack/fusion/scene_fusion.hpp"
 #include "scoretrack/tracking/tracker_config.hpp"
@@ -96,11 +97,11 @@ TEST(TrackletSource, HandsTheWholeTrackletListIncludingCoastingOnesToTheFusion) 
   Box moved = car;
   moved.translation = {1, 0, 0};
   const std::vector<Box> f0{car}, f1{moved}, f2{cone};
-  const auto t0 = source.step({"a0", 0.0, true}, f0);
+  const auto t0 = source.step({"a0", 0.0, true}, f0).tracklets;
   ASSERT_EQ(t0.size(), 1u);
   EXPECT_TRUE(t0[0].writable);
   (void)source.step({"a1", 0.5, false}, f1);  // matched: offset -v x 0.5 s = -1 m
-  const auto t2 = source.step({"a2", 1.0, false}, f2);
+  const auto t2 = source.step({"a2", 1.0, false}, f2).tracklets;
   ASSERT_EQ(t2.size(), 2u);      // the newborn cone first, then the coasting car
   EXPECT_FALSE(t2[0].writable);  // a cone is tracked but not an output class
   EXPECT_FALSE(t2[1].writable);

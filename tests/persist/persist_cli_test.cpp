@@ -103,6 +103,24 @@ TEST_F(PersistCli, EvalReportsMapPurityAndAPresetIsTakenByName) {
   EXPECT_NE(slurp(dir_ / "stdout.txt").find("map purity"), std::string::npos);
 }
 
+TEST_F(PersistCli, APresetNameBesideAFolderOfThatNameIsThePresetAndEqualsItsFile) {
+  // simulate --ois run in the folder it writes into leaves folders such as ois/ beside the inputs.
+  fs::create_directories(dir_ / "ois-clean");
+  const std::string input = " --input " + p("ois_frames.json") + " --log " + p("log.json");
+  const std::string by_name = "cd " + dir_.string() + " && " + SCORETRACK_BINARY + " persist" + input +
+                              " --config ois-clean --output " + p("by_name.json") + " 2>&1";
+  ASSERT_EQ(std::system(by_name.c_str()), 0);
+  ASSERT_EQ(run("persist" + input + " --config " + SCORETRACK_SOURCE_DIR +
+                    "/configs/ois-clean.json --output " + p("by_file.json"),
+                dir_),
+            0)
+      << slurp(dir_ / "stderr.txt");
+  EXPECT_EQ(slurp(dir_ / "by_name.json"), slurp(dir_ / "by_file.json"));
+  EXPECT_NE(run("persist" + input + " --config ois-cleen --output " + p("x.json"), dir_), 0);
+  EXPECT_NE(slurp(dir_ / "stderr.txt").find("the persist presets are ois, ois-clean"), std::string::npos)
+      << slurp(dir_ / "stderr.txt");
+}
+
 TEST_F(PersistCli, SimulateNoiseKnobsNeedOisAndARange) {
   EXPECT_EQ(run("simulate --out " + p("x") + " --centroid-noise-scale 2", dir_), 2);
   EXPECT_EQ(run("simulate --ois --out " + p("x") + " --odometry-drift -1", dir_), 2);

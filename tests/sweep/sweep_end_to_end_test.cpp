@@ -1,6 +1,7 @@
 // The sweep over a small simulated dataset: in-memory runs, the CLI's files, resume, shards, best.json.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "scoretrack/eval/tracking_results.hpp"
@@ -343,6 +344,28 @@ TEST(SweepCommand, KalmanAndFusionKeysAreSweepable) {
   EXPECT_EQ(rows[0].config["fusion"]["decay2"], 0.1) << rows[0].config.dump();
   EXPECT_EQ(rows[1].config["fusion"]["decay2"], 0.6);
   EXPECT_NE(rows[0].metric(eval::Metric::amota), rows[1].metric(eval::Metric::amota));  // the key is used
+}
+
+TEST(SweepCommand, TheKalmanTrackerWithAFusionStageScoresAsTrackFuseThenEval) {
+  const std::string samples = std::string(SCORETRACK_SOURCE_DIR) + "/data_samples";
+  const std::string db = " --dataroot " + samples + " --split val";
+  const auto dir = fresh_dir("cli_kalman_fusion");
+  auto r =
+      run_cli("sweep --detections " + samples + "/detections.json --fuse " + samples + "/camera_tracks.json" +
+              db + " --config scoretrack-fusion --grid fusion.decay2=0.4 --out " + (dir / "sweep").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = read_results(dir / "sweep");
+  ASSERT_EQ(rows.size(), 1u);
+  const auto tracks = (dir / "tracks.json").string();
+  r = run_cli("track --detections " + samples + "/detections.json --fuse " + samples + "/camera_tracks.json" +
+              db + " --config scoretrack-fusion --output " + tracks);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_cli("eval --results " + tracks + db + " --output-dir " + (dir / "eval").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(dir / "eval" / "metrics_summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_EQ(rows[0].metric(eval::Metric::amota), summary["amota"].get<double>());
+  EXPECT_EQ(rows[0].metric(eval::Metric::ids), summary["ids"].get<double>());
 }
 
 }  // namespace

@@ -62,6 +62,7 @@ EvalConfig default_eval_config();
 // num_thresholds); class_range and tracking_names cover exactly the 7 tracking classes; dist_fcn is
 // center_distance. Throws ConfigError naming `source_name` and the key.
 EvalConfig eval_config_from_json(const nlohmann::ordered_json& j, const std::string& source_name);
-EvalConfig load_eval_config(const std::filesystem::path& path);
+// A config file, or else an eval preset name ("tracking_nips_2019").
+EvalConfig load_eval_config(const std::filesystem::path& name_or_path);
 
 }  // namespace scoretrack::eval

@@ -1,5 +1,5 @@
 #pragma once
-// The two fusion commands: `track --fuse` (the score tracker followed by the fusion stage, one streaming
+// The two fusion commands: `track --fuse` (a tracker followed by the fusion stage, one streaming
 // pass over the detections) and `fuse` (the fusion stage on two existing tracking submissions).
 #include <filesystem>
 #include <map>
@@ -29,19 +29,6 @@ struct FusionRunStats {
   std::size_t extra_samples = 0;         // first input
   std::size_t second_extra_samples = 0;  // second input
   std::size_t first_missing_samples = 0;
-};
-
-// The tracker's tracklets of one frame as the fusion stage's first source: every tracklet in the
-// tracker's list order (trackers of a per_class config one after the other, ids as FrameLoop spaces them).
-class TrackletSource {
- public:
-  explicit TrackletSource(const tracking::TrackerConfig& config);
-  // Resets at scene starts, steps the trackers and returns their tracklets.
-  std::vector<FirstTracklet> step(const io::Frame& frame, std::span<const Box> detections);
-
- private:
-  std::vector<tracking::PointTracker> trackers_;
-  double last_timestamp_ = 0;
 };
 
 FusionRunStats track_and_fuse_file(const tracking::TrackerConfig& tracker, const FusionConfig& fusion,

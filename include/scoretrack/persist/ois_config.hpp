@@ -53,11 +53,13 @@ void validate(const OisConfig& config);
 // other keys change, and "description": ignored); missing keys keep their defaults (or the preset's),
 // unknown keys and wrongly typed or out-of-range values are ConfigErrors naming the file and key.
 OisConfig load_ois_config(const std::filesystem::path& path);
+// A config's JSON text; `source` names it in messages (a path, "preset NAME").
+OisConfig parse_ois_config(std::string_view text, const std::string& source);
 
 // The built-in presets: "ois" (the paper's rule, configs/ois.json) and "ois-clean" (configs/ois-clean.json).
 std::optional<OisConfig> ois_preset(std::string_view name);
 
-// A preset name or a config file path: what `persist --config` accepts.
+// A config file path, or else a preset name: what `persist --config` accepts (core/presets.hpp).
 OisConfig load_ois_config_or_preset(const std::string& name_or_path);
 
 // The effective configuration as a JSON object (same keys as the file).

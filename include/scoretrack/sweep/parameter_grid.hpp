@@ -36,7 +36,8 @@ std::vector<std::string> range_values(std::string_view start, std::string_view s
 // (a string is a range or a comma list, an array lists values; null stands for "none"). Keys keep
 // the file's order.
 std::vector<GridAxis> axes_from_json(const nlohmann::ordered_json& j, const std::string& source);
-std::vector<GridAxis> load_grid_file(const std::filesystem::path& path);
+// A grid file, or else a grid preset name ("sweep-example").
+std::vector<GridAxis> load_grid_file(const std::filesystem::path& name_or_path);
 
 class ParameterGrid {
  public:

@@ -74,13 +74,16 @@ TrackerConfig class_only(TrackerConfig config, ObjectClass cls);
 // would write nothing) followed by one per per_class entry, in the entries' order.
 std::vector<TrackerConfig> split_by_class(const TrackerConfig& config);
 
-// The presets shipped in configs/: "centerpoint", "cbmot-count", "cbmot-score", "cbmot-fusion".
+// A tracker preset by name: the reference presets built here ("centerpoint", "cbmot-count", "cbmot-score",
+// "cbmot-fusion"; equal to their configs/ files), else any other configs/ tracker preset ("scoretrack").
 std::optional<TrackerConfig> preset(std::string_view name);
 
 // Overlays the keys present in `j` onto `base`; throws ConfigError naming `source` and the key.
 TrackerConfig apply_config_json(TrackerConfig base, const nlohmann::json& j, const std::string& source);
+// A config's JSON text; `source` names it in messages (a path, "preset NAME").
+TrackerConfig parse_config_text(std::string_view text, const std::string& source, TrackerConfig base = {});
 TrackerConfig load_config_file(const std::string& path, TrackerConfig base = {});
-// A preset name ("cbmot-score") or the path of a config file, as --config takes it.
+// The path of a config file, or else a preset name ("scoretrack"), as --config takes it (core/presets.hpp).
 TrackerConfig load_config(const std::string& name_or_path);
 nlohmann::json to_json(const TrackerConfig& config);
 
