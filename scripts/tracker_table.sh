@@ -27,7 +27,8 @@ for spec in "$@"; do
     for s in "${kv[@]}"; do sets+=(--set "$s"); done
   fi
   fuse=()  # a config with a fusion stage gets the set's camera tracklets
-  if "$bin" -q track --config "$config" --dump-config | grep -q '^  "fusion"'; then
+  effective=$("$bin" -q track --config "$config" --dump-config)
+  if grep -q '^  "fusion"' <<<"$effective"; then
     fuse=(--fuse "$data/camera_tracks.json")
   fi
   "$bin" -q track --detections "$data/detections.json" --dataroot "$data" --version v1.0-trainval --split val \
