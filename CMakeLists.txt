@@ -71,7 +71,7 @@ include(GNUInstallDirs)
 install(TARGETS scoretrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${SCORETRACK_PRESET_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/scoretrack/configs)
 install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/render_curves.py ${CMAKE_SOURCE_DIR}/scripts/render_scene.py
-                 ${CMAKE_SOURCE_DIR}/scripts/plot_sweep.py
+                 ${CMAKE_SOURCE_DIR}/scripts/plot_sweep.py ${CMAKE_SOURCE_DIR}/scripts/plot_detector_stats.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/scoretrack/scripts)
 set(SCORETRACK_COMPLETION ${CMAKE_BINARY_DIR}/completion/scoretrack)
 add_custom_command(OUTPUT ${SCORETRACK_COMPLETION}

@@ -10,6 +10,7 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/persist/ois_simulation.hpp"
+#include "scoretrack/sim/detector_profile.hpp"
 #include "scoretrack/sim/simulate.hpp"
 
 namespace scoretrack::app {
@@ -43,6 +44,12 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--difficulty", *difficulty, "Model preset")
       ->check(CLI::IsMember({"easy", "nuscenes", "hard"}))
       ->capture_default_str();
+  cmd->add_option("--detector", options->detector,
+                  "Detector imitated: centerpoint (calibrated), noisy (2x position and velocity error), "
+                  "thresholded (boxes scoring >= 0.6 only), camera (camera-only 3-D detector)")
+      ->capture_default_str();
+  cmd->add_option("--detector-model", options->detector_model,
+                  "JSON overrides of the detector model (docs/simulator.md, \"Detector profiles\")");
   cmd->add_option("--samples-per-scene", options->samples_per_scene, "Key frames per scene")
       ->check(integer_in<std::size_t>(2))
       ->capture_default_str();
@@ -63,6 +70,11 @@ void add_simulate_command(CLI::App& app) {
                                 "With --ois: sigma (m) per frame of the odometry's random-walk drift")
                     ->capture_default_str();
   cmd->callback([options, difficulty, ois, ois_options, noise, drift, scenes] {
+    if (*ois && (options->detector != "centerpoint" || !options->detector_model.empty()))
+      throw ConfigError("simulate: --detector and --detector-model shape the tracking detections, not --ois");
+    // Checked before anything is written.
+    (void)sim::apply_detector_profile({}, options->detector);
+    if (!options->detector_model.empty()) (void)sim::apply_detector_model_file({}, options->detector_model);
     if (!*ois && (noise->count() || drift->count()))
       throw ConfigError("simulate: --centroid-noise-scale and --odometry-drift need --ois");
     if (options->trainval) {

@@ -13,6 +13,7 @@ void add_persist_command(CLI::App& app);
 void add_fuse_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_tune_command(CLI::App& app);
 void add_presets_command(CLI::App& app);
 void add_completion_command(CLI::App& app);  // needs the other commands added first
 void add_help_command(CLI::App& app);

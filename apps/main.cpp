@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   scoretrack::app::add_fuse_command(app);
   scoretrack::app::add_compare_command(app);
   scoretrack::app::add_render_command(app);
+  scoretrack::app::add_tune_command(app);
   scoretrack::app::add_presets_command(app);
   scoretrack::app::add_completion_command(app);
   scoretrack::app::add_help_command(app);

@@ -141,15 +141,28 @@ void DetectorModel::detect_object(std::size_t i, std::size_t k, std::vector<Dete
   if (score < p_.score_threshold) return;
 
   const double s = p_.noise_scale;
-  const double sigma_c = (cp.centre_sigma0 + cp.centre_sigma_per_m * d) * s;
+  const double sigma_c = (cp.centre_sigma0 + cp.centre_sigma_per_m * d) * s * p_.position_error_scale;
   const bool vehicle = is_vehicle(cls);
   const double along = t.centre_noise[0] * sigma_c * (vehicle ? 1.3 : 1.0);
   const double across = t.centre_noise[1] * sigma_c * (vehicle ? 0.8 : 1.0);
   const double cy = pmath::cos(f.yaw), sy = pmath::sin(f.yaw);
   Detection det;
   det.agent = static_cast<std::int32_t>(i);
-  det.translation = {f.x + along * cy - across * sy, f.y + along * sy + across * cy,
-                     f.z + t.centre_noise[2] * (p_.z_sigma0 + p_.z_sigma_per_m * d) * s};
+  det.translation = {
+      f.x + along * cy - across * sy, f.y + along * sy + across * cy,
+      f.z + t.centre_noise[2] * (p_.z_sigma0 + p_.z_sigma_per_m * d) * s * p_.position_error_scale};
+  if (p_.depth_sigma_per_m > 0.0) {
+    // Along the ray from the sensor: a camera's depth error grows with the range.
+    t.depth_noise = ar1(t.depth_noise, p_.noise_correlation, t.rng);
+    const double r = pmath::hypot(local[0], local[1]);
+    if (r > 0.0) {
+      const Vec2 ray = from_lidar_frame(world_, k, local[0] / r, local[1] / r);
+      const Vec2 origin = from_lidar_frame(world_, k, 0.0, 0.0);
+      const double shift = t.depth_noise * p_.depth_sigma_per_m * d;
+      det.translation[0] += (ray[0] - origin[0]) * shift;
+      det.translation[1] += (ray[1] - origin[1]) * shift;
+    }
+  }
   const double sigma_size = (p_.size_sigma0 + p_.size_sigma_per_m * d) * s;
   Vec3 size{};
   for (int j = 0; j < 3; ++j) size[j] = agent.size[j] * pmath::exp(t.size_noise[j] * sigma_size);
@@ -159,8 +172,11 @@ void DetectorModel::detect_object(std::size_t i, std::size_t k, std::vector<Dete
   det.yaw = pmath::wrap_angle(yaw);
   const double speed = pmath::hypot(f.vx, f.vy);
   const double sigma_v =
-      (p_.velocity_sigma0 + p_.velocity_sigma_per_m * d + p_.velocity_sigma_per_speed * speed) * s;
+      (p_.velocity_sigma0 + p_.velocity_sigma_per_m * d + p_.velocity_sigma_per_speed * speed) * s *
+      p_.velocity_error_scale;
   det.velocity = {f.vx + t.vx_noise * sigma_v, f.vy + t.vy_noise * sigma_v};
+  if (p_.velocity_missing_probability > 0.0 && t.rng.bernoulli(p_.velocity_missing_probability))
+    det.velocity = {0.0, 0.0};
   det.score = static_cast<float>(score);
 
   const bool confused = cp.confused_with && t.rng.bernoulli(cp.confusion_probability);
@@ -327,7 +343,7 @@ std::vector<Detection> DetectorModel::detect(std::size_t k, std::size_t max_boxe
   out.reserve(std::min(total, max_boxes));
   for (const auto& h : heads) {
     for (const auto i : h) {
-      if (keep[i]) out.push_back(candidates[i]);
+      if (keep[i] && candidates[i].score >= p_.min_output_score) out.push_back(candidates[i]);
     }
   }
   return out;

@@ -1,5 +1,7 @@
 #include "scoretrack/sim/simulate.hpp"
 
+#include "scoretrack/sim/detector_profile.hpp"
+
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -124,6 +126,9 @@ SimulateSummary simulate(const SimulateOptions& options) {
   std::optional<std::vector<std::string>> names;
   std::unordered_set<std::string> detected;  // trainval: scenes that get detections
   ModelParams params = model_params(o.difficulty);
+  params.detector = apply_detector_profile(params.detector, o.detector);
+  if (!o.detector_model.empty())
+    params.detector = apply_detector_model_file(params.detector, o.detector_model);
   ScenesPerLog per_log;
   if (o.trainval) {
     names = trainval_scenes();

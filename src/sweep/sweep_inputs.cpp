@@ -34,7 +34,7 @@ SweepInputs load_sweep_inputs(const SweepInputRequest& r) {
   SweepInputs in;
   if (!r.eval_config.empty()) in.eval_config = eval::load_eval_config(r.eval_config);
   in.gt = eval::load_ground_truth_cached(
-      {.dataroot = r.dataroot, .version = r.version, .split = r.split, .scenes = {}}, r.gt_cache);
+      {.dataroot = r.dataroot, .version = r.version, .split = r.split, .scenes = r.scenes}, r.gt_cache);
   in.scene_gts = split_by_scene(in.gt);
   if (r.on_ground_truth) r.on_ground_truth(in.gt);
   in.detections = DetectionStore(r.detections, frames_of(in.gt));

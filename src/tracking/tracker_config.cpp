@@ -143,6 +143,10 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
   const nlohmann::json* per_class = nullptr;
   for (const auto& [key, v] : j.items()) {
     if (key == "preset" || key == "description") continue;
+    if (key == "tuned") {  // how `scoretrack tune` made the config: a record, no parameter
+      if (!v.is_object()) bad(source, key, "expected an object (the record scoretrack tune writes)");
+      continue;
+    }
     if (key == "per_class") {
       if (!v.is_object()) bad(source, key, "expected an object {class: {parameter: value}}");
       per_class = &v;
@@ -240,6 +244,7 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
     nlohmann::json shared_keys = j;
     shared_keys.erase("preset");
     shared_keys.erase("description");
+    shared_keys.erase("tuned");
     for (const char* k : kWholeOutputKeys) shared_keys.erase(k);
     for (auto& e : c.per_class) {
       if (!shared_keys.empty())

@@ -42,6 +42,7 @@ class DetectorModel {
     Vec3 size_noise{};
     double yaw_noise = 0, vx_noise = 0, vy_noise = 0;
     double score_noise = 0;
+    double depth_noise = 0;   // AR(1), with DetectorParams::depth_sigma_per_m only
     double detect_noise = 0;  // AR(1) behind the detection draw  // AR(1) in the score logit: an object's
                               // scores are alike from frame to frame
   };

@@ -123,6 +123,14 @@ struct DetectorParams {
   double range_half_width = 54.0;
   double nms_iou_threshold = 0.2;
   std::size_t max_per_head = 83;
+  // Other detectors (detector_profile.hpp); the defaults change nothing and draw no random numbers.
+  double position_error_scale = 1.0;  // multiplies the centre noise (x, y, z)
+  double velocity_error_scale = 1.0;  // multiplies the velocity noise
+  // Range error of a camera detector: the centre moves along the sensor's ray by N(0, (this x d)^2),
+  // an AR(1) process per object with noise_correlation.
+  double depth_sigma_per_m = 0.0;
+  double velocity_missing_probability = 0.0;  // the box's velocity is written as (0, 0)
+  double min_output_score = 0.0;              // an export that keeps only boxes scoring at least this
 };
 
 struct ModelParams {

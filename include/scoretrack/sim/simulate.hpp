@@ -18,6 +18,9 @@ struct SimulateOptions {
   std::string split = "val";  // an official split: scenes take its names, in list order
   std::size_t boxes_per_sample = 500;
   Difficulty difficulty = Difficulty::nuscenes;
+  // The detector imitated (detector_profile.hpp): a profile, then a model file's overrides, if any.
+  std::string detector = "centerpoint";
+  std::filesystem::path detector_model;
   std::size_t samples_per_scene = 40;
   // Also write DIR/camera_tracks.json (a CenterTrack-like camera tracker, camera_tracker.hpp). Its random
   // streams are forks of their own: the other files are the same with or without it.

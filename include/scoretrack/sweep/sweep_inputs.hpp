@@ -20,6 +20,7 @@ struct SweepInputRequest {
   std::filesystem::path dataroot;
   std::string version = "v1.0-trainval";
   std::string split = "val";
+  std::vector<std::string> scenes;    // instead of the split's scenes, when not empty (as eval --scenes)
   std::filesystem::path eval_config;  // empty = tracking_nips_2019
   std::filesystem::path camera;       // second source for configs with a fusion stage (optional)
   eval::GtCacheOptions gt_cache = {};

@@ -1,0 +1,274 @@
+#include "scoretrack/tune/tune.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <fmt/format.h>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "scoretrack/core/error.hpp"
+#include "scoretrack/eval/hota.hpp"
+#include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/tune/stats_prior.hpp"
+
+namespace scoretrack::tune {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string metric_name(TuneMetric m) {
+  return m == TuneMetric::amota ? "amota" : "hota";
+}
+
+Score score_of(const sweep::ConfigEvaluation& e, TuneMetric metric) {
+  Score s;
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+    s.classes[c] = metric == TuneMetric::amota
+                       ? e.result.label(eval::Metric::amota, static_cast<ObjectClass>(c))
+                   : e.extra->classes[c].evaluated ? eval::alpha_mean(e.extra->classes[c].hota.hota)
+                                                   : std::nan("");
+  }
+  s.overall = metric == TuneMetric::amota ? e.result.overall(eval::Metric::amota)
+                                          : eval::alpha_mean(e.extra->hota_mean.hota);
+  return s;
+}
+
+nlohmann::json score_json(const Score& s) {
+  nlohmann::json classes = nlohmann::json::object();
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c)
+    classes[std::string(kClassNames[c])] =
+        std::isfinite(s.classes[c]) ? nlohmann::json(s.classes[c]) : nlohmann::json(nullptr);
+  return {{"overall", s.overall}, {"classes", classes}};
+}
+
+Score score_from_json(const nlohmann::json& j) {
+  Score s;
+  s.overall = j.at("overall").get<double>();
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+    const auto& v = j.at("classes").at(std::string(kClassNames[c]));
+    s.classes[c] = v.is_null() ? std::nan("") : v.get<double>();
+  }
+  return s;
+}
+
+// What the state file belongs to: a state written for other inputs or settings is not reused.
+std::string fingerprint(const TuneOptions& o) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(o.inputs.detections, ec);
+  const auto mtime = std::filesystem::last_write_time(o.inputs.detections, ec).time_since_epoch().count();
+  return fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}", std::filesystem::absolute(o.inputs.detections).string(),
+                     size, mtime, std::filesystem::absolute(o.inputs.dataroot).string(), o.inputs.version,
+                     o.inputs.split, fmt::join(o.inputs.scenes, ","), o.base, metric_name(o.metric));
+}
+
+// The evaluations of this tune and of the runs it resumes, keyed by the config's JSON text.
+class EvaluationLog {
+ public:
+  EvaluationLog(const std::filesystem::path& path, const std::string& fingerprint) : path_(path) {
+    std::ifstream in(path);
+    std::string line;
+    bool ours = false;
+    while (std::getline(in, line)) {
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(line);
+      } catch (const nlohmann::json::exception&) {
+        break;  // a line cut off by an interruption ends the log
+      }
+      if (j.contains("fingerprint")) {
+        ours = j["fingerprint"] == fingerprint;
+        if (!ours) break;
+        continue;
+      }
+      if (!ours) break;
+      try {
+        cache_[j.at("config").get<std::string>()] = score_from_json(j.at("score"));
+        seconds_ += j.at("seconds").get<double>();
+      } catch (const nlohmann::json::exception&) {
+        break;
+      }
+    }
+    if (!ours && !cache_.empty()) cache_.clear();
+    if (ours && !cache_.empty()) {
+      spdlog::info("tune: resuming from {}: {} evaluations, {:.1f} min of search done", path.string(),
+                   cache_.size(), seconds_ / 60.0);
+    } else if (std::filesystem::exists(path)) {
+      spdlog::warn("tune: {} belongs to other inputs or settings; starting afresh", path.string());
+    }
+    // Rewritten with what was kept, then appended to.
+    out_.open(path, std::ios::trunc);
+    if (!out_) throw Error(path.string() + ": cannot write the tune's state file");
+    out_ << nlohmann::json{{"fingerprint", fingerprint}}.dump() << "\n";
+    for (const auto& [config, score] : cache_)
+      out_ << nlohmann::json{{"config", config}, {"score", score_json(score)}, {"seconds", 0.0}}.dump()
+           << "\n";
+    out_.flush();
+    resumed_ = cache_.size();
+  }
+  const Score* find(const std::string& key) const {
+    const auto it = cache_.find(key);
+    return it == cache_.end() ? nullptr : &it->second;
+  }
+  void add(const std::string& key, const Score& s, double seconds) {
+    std::lock_guard lock(mutex_);
+    cache_[key] = s;
+    out_ << nlohmann::json{{"config", key}, {"score", score_json(s)}, {"seconds", seconds}}.dump() << "\n";
+    out_.flush();
+  }
+  double previous_seconds() const { return seconds_; }
+  std::size_t resumed() const { return resumed_; }
+  void remove() {
+    out_.close();
+    std::filesystem::remove(path_);
+  }
+
+ private:
+  std::filesystem::path path_;
+  std::map<std::string, Score> cache_;
+  double seconds_ = 0.0;
+  std::size_t resumed_ = 0;
+  std::ofstream out_;
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+std::filesystem::path state_file(const std::filesystem::path& out) {
+  return std::filesystem::path(out.string() + ".tune-state.jsonl");
+}
+
+TuneOutcome run_tune(const TuneOptions& o) {
+  if (!(o.minutes > 0)) throw ConfigError("tune: --minutes must be positive");
+  tracking::TrackerConfig base = tracking::load_config(o.base);
+  if (base.tracker != tracking::TrackerKind::kalman || !base.per_class.empty() || base.fusion) {
+    throw ConfigError("tune: --base " + o.base +
+                      " must be a Kalman tracker config without per_class entries or a fusion stage "
+                      "(e.g. the preset scoretrack)");
+  }
+  spdlog::info("tune: loading the ground truth and the detections");
+  sweep::SweepInputs inputs = sweep::load_sweep_inputs(o.inputs);
+  sweep::check_sweep_inputs(inputs, o.inputs, false);
+  sweep::SweepData data = inputs.data();
+  data.extra_metrics = o.metric == TuneMetric::hota;
+
+  TuneOutcome out;
+  spdlog::info("tune: stage 1/3, measuring the detector on {} samples", inputs.gt.num_samples());
+  out.stats = measure_detector(inputs.detections, inputs.gt);
+
+  EvaluationLog log(state_file(o.out), fingerprint(o));
+  const double budget = o.minutes * 60.0;
+  const auto start = Clock::now();
+  const auto elapsed = [&] {
+    return log.previous_seconds() + std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  const unsigned threads = std::max(1u, o.threads);
+  // Runs configs `threads` at a time; a config already evaluated (this run or a resumed one) is read back.
+  const BatchEvaluator evaluate = [&](const std::vector<tracking::TrackerConfig>& configs) {
+    std::vector<std::optional<Score>> scores(configs.size());
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < configs.size(); ++i) {
+      if (const Score* s = log.find(tracking::to_json(configs[i]).dump())) {
+        scores[i] = *s;
+      } else {
+        todo.push_back(i);
+      }
+    }
+    if (todo.empty()) return scores;
+    if (elapsed() >= budget) return scores;  // the uncached ones stay nullopt: the budget is spent
+    std::vector<std::exception_ptr> errors(configs.size());
+    const unsigned eval_threads =
+        std::max(1u, threads / static_cast<unsigned>(std::min<std::size_t>(todo.size(), threads)));
+    for (std::size_t first = 0; first < todo.size(); first += threads) {
+      const auto t0 = Clock::now();
+      std::vector<std::thread> workers;
+      for (std::size_t k = first; k < std::min(todo.size(), first + threads); ++k) {
+        workers.emplace_back([&, i = todo[k]] {
+          try {
+            scores[i] = score_of(sweep::evaluate_config(data, configs[i], eval_threads), o.metric);
+          } catch (...) {
+            errors[i] = std::current_exception();
+          }
+        });
+      }
+      for (auto& w : workers) w.join();
+      for (const auto& e : errors) {
+        if (e) std::rethrow_exception(e);
+      }
+      const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      const std::size_t n = std::min(todo.size(), first + threads) - first;
+      for (std::size_t k = first; k < first + n; ++k)
+        log.add(tracking::to_json(configs[todo[k]]).dump(), *scores[todo[k]], seconds / n);
+    }
+    return scores;
+  };
+  const auto must = [&](const tracking::TrackerConfig& c) {
+    auto s = evaluate({c}).front();
+    if (!s) throw Error("tune: the budget was spent before the base config was scored; give more --minutes");
+    return *s;
+  };
+
+  spdlog::info("tune: stage 2/3, the base and the measured prior");
+  out.before = must(base);
+  const tracking::TrackerConfig prior = prior_from_stats(base, out.stats);
+  out.prior = must(prior);
+  const bool from_prior = out.prior.overall >= out.before.overall;
+  spdlog::info(
+      "tune: {} {:.4f} for --base {}, {:.4f} with the measured noise and gates; searching from the {}",
+      metric_name(o.metric), out.before.overall, o.base, out.prior.overall, from_prior ? "prior" : "base");
+
+  spdlog::info("tune: stage 3/3, searching for {:.1f} min", std::max(0.0, budget - elapsed()) / 60.0);
+  const SearchResult found = coordinate_search(
+      from_prior ? prior : base, from_prior ? out.prior : out.before, kalman_search_keys(), evaluate,
+      o.max_rounds, [&](const SearchProgress& p) {
+        spdlog::info("tune: round {}, {}: {} configs tried, best {} {:.4f}, {:.1f} min left", p.round + 1,
+                     p.key, p.evaluations + 2, metric_name(o.metric), p.best_overall,
+                     std::max(0.0, budget - elapsed()) / 60.0);
+      });
+  out.config = found.config;
+  out.after = found.score;
+  out.evaluations = found.evaluations + 2;
+  out.evaluations_resumed = log.resumed();
+  out.rounds = found.rounds;
+  out.budget_spent = found.budget_spent;
+  out.search_seconds = elapsed();
+
+  io::write_file_atomically(o.out, tuned_config_json(out, o).dump(2) + "\n");
+  log.remove();
+  return out;
+}
+
+nlohmann::ordered_json tuned_config_json(const TuneOutcome& r, const TuneOptions& o) {
+  nlohmann::ordered_json j;
+  j["description"] = fmt::format(
+      "scoretrack tune of {} on {} ({} samples): {} {:.4f} before, {:.4f} after (tuning data; check on other "
+      "scenes)",
+      o.base, o.inputs.detections.string(), r.stats.samples, metric_name(o.metric), r.before.overall,
+      r.after.overall);
+  nlohmann::ordered_json rec;
+  rec["detections"] = o.inputs.detections.string();
+  rec["dataroot"] = o.inputs.dataroot.string();
+  rec["version"] = o.inputs.version;
+  rec["split"] = o.inputs.split;
+  if (!o.inputs.scenes.empty()) rec["scenes"] = o.inputs.scenes;
+  rec["base"] = o.base;
+  rec["metric"] = metric_name(o.metric);
+  rec["minutes"] = o.minutes;
+  rec["search_minutes"] = r.search_seconds / 60.0;
+  rec["evaluations"] = r.evaluations;
+  rec["rounds"] = r.rounds;
+  rec["budget_spent"] = r.budget_spent;
+  rec["before"] = score_json(r.before);
+  rec["prior"] = score_json(r.prior);
+  rec["after"] = score_json(r.after);
+  j["tuned"] = rec;
+  const nlohmann::json config = tracking::to_json(r.config);  // (items() does not keep a temporary alive)
+  for (const auto& [k, v] : config.items()) j[k] = v;
+  return j;
+}
+
+}  // namespace scoretrack::tune

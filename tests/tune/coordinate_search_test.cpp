@@ -1,0 +1,86 @@
+#include "scoretrack/tune/coordinate_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace scoretrack::tune {
+namespace {
+
+tracking::TrackerConfig kalman_base() {
+  return *tracking::preset("scoretrack");
+}
+
+// A separable objective with a known optimum per class: r_pos at 0.2 x (class index + 1) m, the decay at
+// 0.3; each class's score peaks at 1.
+constexpr double optimum_r_pos(std::size_t c) {
+  return 0.2 * (c + 1);
+}
+
+Score objective(const tracking::TrackerConfig& config) {
+  Score s;
+  const double decay_term = std::pow(config.decay - 0.3, 2);
+  double sum = 0;
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+    const double r = config.kalman.classes[c].noise.position;
+    s.classes[c] = 1.0 - std::pow(std::log(r / optimum_r_pos(c)), 2) - decay_term;
+    sum += s.classes[c];
+  }
+  s.overall = sum / kNumTrackingClasses;
+  return s;
+}
+
+const std::vector<SearchKey> kKeys = {{"kalman.r_pos", true, true, 2.0, 0.02, 20.0},
+                                      {"decay", false, false, 0.05, 0.0, 0.5}};
+
+TEST(CoordinateSearch, FindsEachClassesOwnOptimumOfASeparableObjective) {
+  const auto base = kalman_base();
+  std::size_t calls = 0;
+  const BatchEvaluator evaluate = [&](const std::vector<tracking::TrackerConfig>& configs) {
+    std::vector<std::optional<Score>> out;
+    for (const auto& c : configs) {
+      ++calls;
+      out.push_back(objective(c));
+    }
+    return out;
+  };
+  const auto result = coordinate_search(base, objective(base), kKeys, evaluate, 12);
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+    EXPECT_NEAR(std::log(result.config.kalman.classes[c].noise.position / optimum_r_pos(c)), 0.0, 0.05)
+        << kClassNames[c];
+  }
+  EXPECT_NEAR(result.config.decay, 0.3, 0.01);
+  EXPECT_GT(result.score.overall, objective(base).overall);
+  EXPECT_EQ(result.evaluations, calls);
+  EXPECT_EQ(result.rounds, 12u);
+  // Against a brute force over the same grid of r_pos values for one class: no grid point is better.
+  double best_grid = -1e9;
+  for (double r = 0.05; r < 5.0; r *= 1.01)
+    best_grid = std::max(best_grid, 1.0 - std::pow(std::log(r / optimum_r_pos(2)), 2));
+  EXPECT_GE(result.score.classes[2] + 0.01, best_grid - std::pow(result.config.decay - 0.3, 2));
+}
+
+TEST(CoordinateSearch, IsDeterministicAndStopsWhenTheBudgetIsSpent) {
+  const auto base = kalman_base();
+  const auto run = [&](std::size_t budget) {
+    std::size_t used = 0;
+    const BatchEvaluator evaluate = [&](const std::vector<tracking::TrackerConfig>& configs) {
+      std::vector<std::optional<Score>> out;
+      for (const auto& c : configs)
+        out.push_back(used < budget ? std::optional<Score>(objective(c)) : std::nullopt), ++used;
+      return out;
+    };
+    return coordinate_search(base, objective(base), kKeys, evaluate, 50);
+  };
+  const auto a = run(1000), b = run(1000);
+  EXPECT_EQ(tracking::to_json(a.config), tracking::to_json(b.config));
+  EXPECT_FALSE(a.budget_spent);
+  const auto cut = run(7);
+  EXPECT_TRUE(cut.budget_spent);
+  EXPECT_LE(cut.evaluations, 7u);
+  EXPECT_GE(cut.score.overall, objective(base).overall);  // never worse than the start
+}
+
+}  // namespace
+}  // namespace scoretrack::tune

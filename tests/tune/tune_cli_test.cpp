@@ -1,0 +1,125 @@
+// `scoretrack tune` end to end on a tiny simulated set: the tuned config is taken by `track --config`,
+// records how it was made, and an interrupted tune resumes to the same result.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "../e2e/cli.hpp"
+#include "../io/test_files.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using scoretrack::testing::run;
+using scoretrack::testing::TempDir;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t lines_of(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(in, line)) ++n;
+  return n;
+}
+
+class TuneCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir;
+    const auto r =
+        run("simulate --out " + data() +
+            " --scenes 2 --seed 3 --samples-per-scene 12 --boxes-per-sample 60 " + "--detector noisy");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static std::string data() { return (dir_->path() / "sim").string(); }
+  static std::string tune_args(const fs::path& out) {
+    return "tune --detections " + data() + "/detections.json --dataroot " + data() +
+           " --split val --minutes 60 --max-rounds 1 --threads 2 --out " + out.string();
+  }
+  static TempDir* dir_;
+  TempDir tmp_;
+};
+TempDir* TuneCli::dir_ = nullptr;
+
+TEST_F(TuneCli, WritesAConfigTrackTakesWithARecordOfHowItWasMade) {
+  const auto out = tmp_.path() / "tuned.json";
+  const auto r = run(tune_args(out));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(out.string() + ".tune-state.jsonl"));  // removed once finished
+  const auto j = nlohmann::json::parse(slurp(out));
+  ASSERT_TRUE(j.contains("tuned"));
+  EXPECT_EQ(j["tuned"]["base"], "scoretrack");
+  EXPECT_EQ(j["tracker"], "kalman");
+  const double before = j["tuned"]["before"]["overall"], after = j["tuned"]["after"]["overall"];
+  EXPECT_GE(after, before);  // the search never ends below where it started
+  EXPECT_GT(j["tuned"]["evaluations"].get<int>(), 2);
+  const auto tracks = (tmp_.path() / "tracks.json").string();
+  const auto t = run("track --detections " + data() + "/detections.json --dataroot " + data() +
+                     " --split val --config " + out.string() + " --output " + tracks);
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  EXPECT_TRUE(fs::exists(tracks));
+}
+
+TEST_F(TuneCli, AnInterruptedTuneResumesToTheSameConfig) {
+  const auto whole = tmp_.path() / "whole.json";
+  ASSERT_EQ(run(tune_args(whole)).exit_code, 0);
+
+  const auto out = tmp_.path() / "resumed.json";
+  const fs::path state = out.string() + ".tune-state.jsonl";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string cmd = std::string(SCORETRACK_BINARY) + " -q " + tune_args(out) + " 2>/dev/null";
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Interrupted once a few evaluations are in the state file (the fingerprint line + 4).
+  for (int i = 0; i < 6000 && lines_of(state) < 5; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_GE(lines_of(state), 5u) << "the tune wrote no state";
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (fs::exists(out)) GTEST_SKIP() << "the tune finished before the interruption";
+  EXPECT_TRUE(fs::exists(state));
+  const auto r = run(tune_args(out));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("tune: resuming from"), std::string::npos) << r.output;
+  auto a = nlohmann::json::parse(slurp(whole)), b = nlohmann::json::parse(slurp(out));
+  EXPECT_GT(b["tuned"]["evaluations"].get<int>(), 0);
+  for (auto* j : {&a, &b}) {
+    j->erase("description");
+    j->erase("tuned");
+  }
+  EXPECT_EQ(a, b);
+}
+
+TEST_F(TuneCli, BadParametersAreRefusedBeforeAnyWork) {
+  const auto out = tmp_.path() / "x.json";
+  auto r = run(tune_args(out) + " --base cbmot-score");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("must be a Kalman tracker config"), std::string::npos) << r.output;
+  r = run(tune_args(out) + " --metric mota");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
