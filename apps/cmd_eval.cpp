@@ -103,6 +103,10 @@ void run_eval(const EvalArgs& a) {
   std::cout << eval::format_metrics_table(output.result);
   if (extra) std::cout << eval::format_extra_metrics_table(*extra);
   std::cout << std::flush;
+  if (a.per_scene) {
+    spdlog::info("wrote the metrics of each scene to {}",
+                 (std::filesystem::path(a.output_dir) / "metrics_per_scene.json").string());
+  }
   if (!curves_script.empty()) {
     run_python_script(curves_script, {a.output_dir, "--out", a.render_curves}, "--render-curves");
   }

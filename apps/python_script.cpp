@@ -70,9 +70,15 @@ void require_matplotlib(const std::string& what) {
   if (rc == -1)
     throw Error(what + ": " + python +
                 " not found; install it with: apt-get install python3 python3-matplotlib");
-  if (rc != 0)
-    throw Error(what + ": matplotlib is missing for " + python + "; install it with: " + kInstall +
-                " (or set SCORETRACK_PYTHON to an interpreter that has it)");
+  if (rc != 0) {
+    // The advice follows the interpreter rule: Debian's package only helps Debian's interpreter.
+    const std::string how = python == "/usr/bin/python3"
+                                ? std::string(kInstall)
+                                : python + " -m pip install matplotlib, or set SCORETRACK_PYTHON to an " +
+                                      "interpreter that has it (unset, /usr/bin/python3 is used, for which: " +
+                                      kInstall + ")";
+    throw Error(what + ": matplotlib is missing for " + python + "; install it with: " + how);
+  }
 }
 
 void run_python_script(const std::filesystem::path& script, const std::vector<std::string>& args,

@@ -7,13 +7,43 @@
   plot_sweep.py SWEEP_DIR --x decay --y score_update [--metric amota] [--out heat.png]
       a heatmap of the metric over two parameters (best over the others).
 
-Needs matplotlib (Debian: apt-get install python3-matplotlib; that one belongs to /usr/bin/python3).
+Needs matplotlib. Runs under $SCORETRACK_PYTHON, else /usr/bin/python3 (where Debian's python3-matplotlib
+is), else the interpreter that started it: started by another one, it runs itself again under that one.
 """
 import argparse
 import csv
 import math
 import os
+import shutil
 import sys
+
+
+# The interpreter rule of scoretrack's plotting scripts, the one `scoretrack eval --render-curves` and
+# `scoretrack render` apply: $SCORETRACK_PYTHON, else /usr/bin/python3 (Debian's python3-matplotlib belongs
+# to it), else the interpreter that started the script. The same in plot_sweep.py, render_curves.py and
+# render_scene.py, so each still runs on its own.
+def scoretrack_python():
+    want = os.environ.get("SCORETRACK_PYTHON") or ("/usr/bin/python3" if os.access("/usr/bin/python3", os.X_OK) else "")
+    return (shutil.which(want) or want) if want else sys.executable
+
+
+def run_under_scoretrack_python():
+    """Started by another interpreter (pyenv's, conda's `python3` on the PATH): runs again under the rule's."""
+    want = scoretrack_python()
+    if os.path.abspath(want) != os.path.abspath(sys.executable) and os.environ.get("SCORETRACK_PYTHON_REEXEC") != want:
+        os.environ["SCORETRACK_PYTHON_REEXEC"] = want
+        os.execv(want, [want] + sys.argv)
+
+
+def matplotlib_missing(script):
+    """The error message: names the interpreter and the install command that gives it matplotlib."""
+    exe = sys.executable
+    if os.path.abspath(exe) == "/usr/bin/python3" or os.path.realpath(exe).startswith("/usr/bin/python3"):
+        how = "apt-get install python3-matplotlib"
+    else:
+        how = ("%s -m pip install matplotlib, or set SCORETRACK_PYTHON to an interpreter that has it "
+               "(unset, /usr/bin/python3 is used, for which: apt-get install python3-matplotlib)" % exe)
+    return "%s: matplotlib is missing for %s; install it with: %s" % (script, exe, how)
 
 LOWER_IS_BETTER = {"amotp", "motp", "ml", "faf", "fp", "fn", "ids", "frag", "tid", "lgd", "idfp", "idfn"}
 
@@ -67,8 +97,7 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
-        sys.exit("plot_sweep.py needs matplotlib (Debian: apt-get install python3-matplotlib, then run it with "
-                 "/usr/bin/python3 if `python3` is another interpreter)")
+        sys.exit(matplotlib_missing("plot_sweep.py"))
 
     rows = read_rows(args.sweep_dir)
     if not rows:
@@ -126,4 +155,5 @@ def main():
 
 
 if __name__ == "__main__":
+    run_under_scoretrack_python()
     main()

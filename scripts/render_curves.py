@@ -10,14 +10,44 @@ frag, tid, lgd) and summary.png with all of them; the legends give each class's 
 targets are left out, as the devkit does; classes without GT are skipped. One metric figure is 7.5 x 5 in
 (750 x 500 px at the default dpi), the summary 15 x 35 in at half the dpi.
 
-Needs matplotlib (Debian: apt-get install python3-matplotlib; that one belongs to /usr/bin/python3).
+Needs matplotlib. Runs under $SCORETRACK_PYTHON, else /usr/bin/python3 (where Debian's python3-matplotlib
+is), else the interpreter that started it: started by another one, it runs itself again under that one.
 The Python package ships this file as scoretrack._render_curves (TrackingEval.main(render_curves=True)).
 """
 import argparse
 import json
 import math
 import os
+import shutil
 import sys
+
+
+# The interpreter rule of scoretrack's plotting scripts, the one `scoretrack eval --render-curves` and
+# `scoretrack render` apply: $SCORETRACK_PYTHON, else /usr/bin/python3 (Debian's python3-matplotlib belongs
+# to it), else the interpreter that started the script. The same in plot_sweep.py, render_curves.py and
+# render_scene.py, so each still runs on its own.
+def scoretrack_python():
+    want = os.environ.get("SCORETRACK_PYTHON") or ("/usr/bin/python3" if os.access("/usr/bin/python3", os.X_OK) else "")
+    return (shutil.which(want) or want) if want else sys.executable
+
+
+def run_under_scoretrack_python():
+    """Started by another interpreter (pyenv's, conda's `python3` on the PATH): runs again under the rule's."""
+    want = scoretrack_python()
+    if os.path.abspath(want) != os.path.abspath(sys.executable) and os.environ.get("SCORETRACK_PYTHON_REEXEC") != want:
+        os.environ["SCORETRACK_PYTHON_REEXEC"] = want
+        os.execv(want, [want] + sys.argv)
+
+
+def matplotlib_missing(script):
+    """The error message: names the interpreter and the install command that gives it matplotlib."""
+    exe = sys.executable
+    if os.path.abspath(exe) == "/usr/bin/python3" or os.path.realpath(exe).startswith("/usr/bin/python3"):
+        how = "apt-get install python3-matplotlib"
+    else:
+        how = ("%s -m pip install matplotlib, or set SCORETRACK_PYTHON to an interpreter that has it "
+               "(unset, /usr/bin/python3 is used, for which: apt-get install python3-matplotlib)" % exe)
+    return "%s: matplotlib is missing for %s; install it with: %s" % (script, exe, how)
 
 METRICS = ["motar", "motp", "mota", "recall", "mt", "ml", "faf", "tp", "fp", "fn", "ids", "frag", "tid", "lgd"]
 LOG_SCALE = {"mt", "ml", "faf", "tp", "fp", "fn", "ids", "frag"}
@@ -79,8 +109,7 @@ def render(eval_dir, out=None, dpi=100):
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError as e:
-        raise ImportError("matplotlib is missing for %s; install it with: apt-get install python3-matplotlib"
-                          % sys.executable) from e
+        raise ImportError(matplotlib_missing("render_curves.py")) from e
     details = load(os.path.join(eval_dir, "metrics_details.json"))
     summary = load(os.path.join(eval_dir, "metrics_summary.json"))
     out = out or os.path.join(eval_dir, "plots")
@@ -121,4 +150,5 @@ def main():
 
 
 if __name__ == "__main__":
+    run_under_scoretrack_python()
     main()
