@@ -2,19 +2,6 @@
 # data_samples and the check that merged shards equal a single-process sweep.
 samples=$root/data_samples
 
-# ensure_packages PKG...: installs the Debian packages that are missing (as root).
-ensure_packages() {
-  local missing=() p
-  for p in "$@"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
-  ((${#missing[@]})) || return 0
-  echo "installing: ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq || true
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
-}
-
 # wait_for SECONDS CMD...: retries CMD every 0.2 s until it succeeds; fails after SECONDS.
 wait_for() {
   local deadline=$((SECONDS + $1))

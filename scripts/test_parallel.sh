@@ -8,7 +8,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$(realpath "${SCORETRACK:-$root/build/scoretrack}")
 [[ -x $bin ]] || { echo "test_parallel: no binary at $bin (set SCORETRACK)" >&2; exit 1; }
 source "$root/scripts/sweep_test_common.sh"
-if [[ $(id -u) -eq 0 ]]; then ensure_packages parallel; fi
+if [[ $(id -u) -eq 0 ]]; then "$root/scripts/install_deps.sh" parallel; fi
 command -v parallel >/dev/null || { echo "test_parallel: GNU parallel is not installed" >&2; exit 1; }
 
 work=$(mktemp -d /tmp/scoretrack-parallel.XXXXXX)

@@ -11,7 +11,7 @@ bin=$(realpath "${SCORETRACK:-$root/build/scoretrack}")
 [[ -x $bin ]] || { echo "test_slurm: no binary at $bin (set SCORETRACK)" >&2; exit 1; }
 [[ $(id -u) -eq 0 ]] || { echo "test_slurm: needs root (slurmd runs the jobs)" >&2; exit 1; }
 source "$root/scripts/sweep_test_common.sh"
-ensure_packages slurm-wlm munge
+"$root/scripts/install_deps.sh" slurm
 
 work=$(mktemp -d /tmp/scoretrack-slurm.XXXXXX)
 chmod 700 "$work"
