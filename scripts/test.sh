@@ -3,12 +3,18 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install_deps.sh"
+# The docs: every relative link and anchor resolves (seconds, before anything is built).
+python3 "$root/scripts/check_links.py"
 # -O1 -g1 keeps the sanitizer build quick on 2 cores; reports still give file and line.
 BUILD_DIR=${BUILD_DIR:-$root/build-test} BUILD_TYPE=RelWithDebInfo \
   "$root/scripts/build.sh" -DSCORETRACK_SANITIZE=ON -DSCORETRACK_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
 cd "${BUILD_DIR:-$root/build-test}"
 ctest --output-on-failure -j"$(nproc)" --timeout 600
 BUILD_DIR=${BUILD_DIR:-$root/build-test} "$root/scripts/test_distance_rounding.sh"
+# The docs' pictures and tables made from data_samples/ are current (docs/ci.md), and the regression-gate
+# example of docs/ci.md runs as written.
+SCORETRACK_BIN="${BUILD_DIR:-$root/build-test}/scoretrack" "$root/scripts/make_docs_figures.sh" --check
+SCORETRACK="${BUILD_DIR:-$root/build-test}/scoretrack" "$root/scripts/test_ci_example.sh"
 
 # The Python package (python/): its own unsanitized build tree, since an unsanitized interpreter cannot
 # load an ASan-instrumented module without LD_PRELOAD. Installed with pip (as `pip install .` does, into
