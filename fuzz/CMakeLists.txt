@@ -1,4 +1,4 @@
-# libFuzzer targets, one per reader of outside input (README "Fuzzing"). Configure with clang:
+# libFuzzer targets, one per reader of outside input (docs/reliability.md, "Fuzzing"). Configure with clang:
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DSCORETRACK_FUZZ=ON -DSCORETRACK_BUILD_TESTS=OFF
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SCORETRACK_FUZZ needs clang (libFuzzer): set CXX=clang++")
@@ -24,10 +24,12 @@ target_compile_options(scoretrack_fuzz_lib PRIVATE -fsanitize=fuzzer-no-link ${S
 target_link_options(scoretrack_fuzz_lib PUBLIC -fsanitize=address,undefined)
 
 file(GLOB SCORETRACK_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# fuzz/fuzz_NAME.cpp is the target fuzz_NAME (the prefix keeps the file names apart from the library's
+# src/<module>/NAME.cpp that each target reads).
 foreach(src ${SCORETRACK_FUZZ_SOURCES})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(fuzz_${name} ${src})
-  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer ${SCORETRACK_FUZZ_FLAGS})
-  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(fuzz_${name} PRIVATE scoretrack_fuzz_lib)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer ${SCORETRACK_FUZZ_FLAGS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${name} PRIVATE scoretrack_fuzz_lib)
 endforeach()

@@ -12,7 +12,7 @@ parallel=${FUZZ_PARALLEL:-2}
 CC=clang CXX=clang++ cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" -DSCORETRACK_FUZZ=ON -DSCORETRACK_BUILD_TESTS=OFF \
   -DSCORETRACK_BUILD_BENCH=OFF >/dev/null
-targets=${FUZZ_TARGETS:-$(cd "$root/fuzz" && ls ./*.cpp | sed 's|^\./||; s|\.cpp$||')}
+targets=${FUZZ_TARGETS:-$(cd "$root/fuzz" && ls ./fuzz_*.cpp | sed 's|^\./fuzz_||; s|\.cpp$||')}
 cmake --build "$build_dir" -j"${JOBS:-$(nproc)}" --target $(printf 'fuzz_%s ' $targets)
 
 run_target() {
