@@ -72,11 +72,11 @@ void require_matplotlib(const std::string& what) {
                 " not found; install it with: apt-get install python3 python3-matplotlib");
   if (rc != 0) {
     // The advice follows the interpreter rule: Debian's package only helps Debian's interpreter.
-    const std::string how = python == "/usr/bin/python3"
-                                ? std::string(kInstall)
-                                : python + " -m pip install matplotlib, or set SCORETRACK_PYTHON to an " +
-                                      "interpreter that has it (unset, /usr/bin/python3 is used, for which: " +
-                                      kInstall + ")";
+    const std::string how =
+        python == "/usr/bin/python3"
+            ? std::string(kInstall)
+            : python + " -m pip install matplotlib, or set SCORETRACK_PYTHON to an " +
+                  "interpreter that has it (unset, /usr/bin/python3 is used, for which: " + kInstall + ")";
     throw Error(what + ": matplotlib is missing for " + python + "; install it with: " + how);
   }
 }

@@ -2,9 +2,27 @@
 #include "scoretrack/fusion/common_id_log.hpp"
 #include "scoretrack/fusion/fusion_method.hpp"
 #include "scoretrack/fusion/pair_matching.hpp"
+#include "union_of_sources.hpp"
 
 namespace scoretrack::fusion {
 namespace {
+
+// fusion.py 212-222 and 272-294.
+struct Scores {
+  const FusionConfig& config;
+  double matched(const Box& b1, const Box& b2) const {
+    double s1 = b1.score, s2 = b2.score;
+    if (!config.star) {  // fusion.py 212-214: the decays on matched pairs unless star
+      s1 -= config.decay1;
+      s2 -= config.decay2;
+    }
+    return 1 - (1 - s1) * (1 - s2);  // fusion.py 217, whatever --score_update is
+  }
+  double first(const Box& b) const { return b.score - config.decay1; }  // fusion.py 272, not clipped
+  double second(const Box& b) const { return b.score - config.decay2; }
+  // fusion.py 222: dropped before the id log sees it (and a matched pair's partner is not written either).
+  bool keep(double score) const { return !(score < config.deletion_threshold); }
+};
 
 class CbmotFusion final : public FusionMethod {
  public:
@@ -14,43 +32,7 @@ class CbmotFusion final : public FusionMethod {
 
   void fuse(const FusionFrame& f, std::vector<FusedBox>& out) override {
     log_.next_frame();  // fusion.py 175
-    const auto& match = matcher_.match(f);
-    matched_second_.assign(f.second.size(), 0);
-    for (std::size_t i = 0; i < f.first.size(); ++i) {
-      const FirstTracklet& t1 = f.first[i];
-      // fusion.py 205: the output is a copy of the first source's tracklet (its box, class, activity).
-      FusedBox o{t1.box, 0, t1.writable};
-      const int j = match[i];
-      if (j >= 0) {
-        const SecondTracklet& t2 = f.second[static_cast<std::size_t>(j)];
-        matched_second_[static_cast<std::size_t>(j)] = 1;
-        double s1 = t1.box.score, s2 = t2.box.score;
-        if (!config_.star) {  // fusion.py 212-214: the decays on matched pairs unless star
-          s1 -= config_.decay1;
-          s2 -= config_.decay2;
-        }
-        o.box.score = 1 - (1 - s1) * (1 - s2);  // fusion.py 217, whatever --score_update is
-        // fusion.py 222: dropped before the id log sees it (and its partner is not written either).
-        if (o.box.score < config_.deletion_threshold) continue;
-        o.id = log_.matched(t1.id, t2.id);
-      } else {
-        o.box.score = t1.box.score - config_.decay1;  // fusion.py 272, not clipped
-        if (o.box.score < config_.deletion_threshold) continue;
-        o.id = log_.unmatched(Source::first, t1.id);
-      }
-      out.push_back(o);
-    }
-    for (std::size_t j = 0; j < f.second.size(); ++j) {
-      if (matched_second_[j]) continue;
-      const SecondTracklet& t2 = f.second[j];
-      // fusion.py 294: the camera tracklet as it is; main.py 249-263 writes its detection_name.
-      FusedBox o{t2.box, 0, t2.writable};
-      o.box.name = t2.written_class;
-      o.box.score = t2.box.score - config_.decay2;
-      if (o.box.score < config_.deletion_threshold) continue;
-      o.id = log_.unmatched(Source::second, t2.id);
-      out.push_back(o);
-    }
+    fuse_union_of_sources(f, matcher_.match(f), Scores{config_}, log_, matched_second_, out);
   }
 
  private:

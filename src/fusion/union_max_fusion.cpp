@@ -6,9 +6,17 @@
 #include "scoretrack/fusion/common_id_log.hpp"
 #include "scoretrack/fusion/fusion_method.hpp"
 #include "scoretrack/fusion/pair_matching.hpp"
+#include "union_of_sources.hpp"
 
 namespace scoretrack::fusion {
 namespace {
+
+struct Scores {
+  auto matched(const Box& b1, const Box& b2) const { return std::max(b1.score, b2.score); }
+  auto first(const Box& b) const { return b.score; }
+  auto second(const Box& b) const { return b.score; }
+  bool keep(double) const { return true; }
+};
 
 class UnionMaxFusion final : public FusionMethod {
  public:
@@ -17,29 +25,7 @@ class UnionMaxFusion final : public FusionMethod {
 
   void fuse(const FusionFrame& f, std::vector<FusedBox>& out) override {
     log_.next_frame();
-    const auto& match = matcher_.match(f);
-    matched_second_.assign(f.second.size(), 0);
-    for (std::size_t i = 0; i < f.first.size(); ++i) {
-      const FirstTracklet& t1 = f.first[i];
-      FusedBox o{t1.box, 0, t1.writable};
-      if (const int j = match[i]; j >= 0) {
-        const SecondTracklet& t2 = f.second[static_cast<std::size_t>(j)];
-        matched_second_[static_cast<std::size_t>(j)] = 1;
-        o.box.score = std::max(t1.box.score, t2.box.score);
-        o.id = log_.matched(t1.id, t2.id);
-      } else {
-        o.id = log_.unmatched(Source::first, t1.id);
-      }
-      out.push_back(o);
-    }
-    for (std::size_t j = 0; j < f.second.size(); ++j) {
-      if (matched_second_[j]) continue;
-      const SecondTracklet& t2 = f.second[j];
-      FusedBox o{t2.box, 0, t2.writable};
-      o.box.name = t2.written_class;
-      o.id = log_.unmatched(Source::second, t2.id);
-      out.push_back(o);
-    }
+    fuse_union_of_sources(f, matcher_.match(f), Scores{}, log_, matched_second_, out);
   }
 
  private:

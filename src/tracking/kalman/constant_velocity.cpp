@@ -58,9 +58,4 @@ Eigen::Matrix2d ConstantVelocityFilter::position_innovation_covariance() const {
   return state_.cov.topLeftCorner<2, 2>() + Eigen::Matrix2d::Identity() * (noise_.position * noise_.position);
 }
 
-std::unique_ptr<MotionFilter> ConstantVelocityModel::start(const Measurement& first) const {
-  return std::make_unique<ConstantVelocityFilter>(
-      ConstantVelocityFilter::initial_state(first, noise_, use_velocity_), noise_, use_velocity_);
-}
-
 }  // namespace scoretrack::tracking::kalman

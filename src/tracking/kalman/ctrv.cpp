@@ -136,9 +136,4 @@ Eigen::Matrix2d CtrvFilter::position_innovation_covariance() const {
   return state_.cov.topLeftCorner<2, 2>() + Eigen::Matrix2d::Identity() * (noise_.position * noise_.position);
 }
 
-std::unique_ptr<MotionFilter> CtrvModel::start(const Measurement& first) const {
-  return std::make_unique<CtrvFilter>(CtrvFilter::initial_state(first, noise_, use_velocity_), noise_,
-                                      use_velocity_);
-}
-
 }  // namespace scoretrack::tracking::kalman

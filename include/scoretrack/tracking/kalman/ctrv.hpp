@@ -2,18 +2,15 @@
 // Constant turn rate and velocity (CTRV): state (x, y, heading theta, speed v, turn rate omega), an
 // extended Kalman filter. Measured: centre, velocity (v cos theta, v sin theta) and the box heading, whose
 // innovation is taken modulo pi (a detector's heading can be flipped; a negative speed is reversing).
-#include "scoretrack/tracking/kalman/kalman_filter.hpp"
-#include "scoretrack/tracking/kalman/motion_model.hpp"
+#include "scoretrack/tracking/kalman/gaussian_motion_filter.hpp"
 
 namespace scoretrack::tracking::kalman {
 
-class CtrvFilter final : public MotionFilter {
+class CtrvFilter final : public GaussianMotionFilter<CtrvFilter, 5> {
  public:
-  using State = Gaussian<5>;
   using Vector5d = Eigen::Matrix<double, 5, 1>;
   using Matrix5d = Eigen::Matrix<double, 5, 5>;
-  CtrvFilter(State state, MotionNoise noise, bool use_velocity)
-      : state_(std::move(state)), noise_(noise), use_velocity_(use_velocity) {}
+  using GaussianMotionFilter::GaussianMotionFilter;
 
   static State initial_state(const Measurement& z, const MotionNoise& noise, bool use_velocity);
   // The motion function, its Jacobian and the process noise of a step of dt seconds.
@@ -21,30 +18,14 @@ class CtrvFilter final : public MotionFilter {
   static Matrix5d jacobian(const Vector5d& x, double dt);
   static Matrix5d process_noise(const Vector5d& x, double dt, const MotionNoise& noise);
 
-  std::unique_ptr<MotionFilter> clone() const override { return std::make_unique<CtrvFilter>(*this); }
   void predict(double dt) override;
   void update(const Measurement& z) override;
-  Eigen::Vector2d position() const override { return state_.mean.head<2>(); }
   Eigen::Vector2d velocity() const override;
   double heading() const override { return state_.mean[2]; }
   Eigen::Matrix2d position_innovation_covariance() const override;
-  const State& state() const { return state_; }
-
- private:
-  State state_;
-  MotionNoise noise_;
-  bool use_velocity_;
 };
 
-class CtrvModel final : public MotionModel {
- public:
-  CtrvModel(MotionNoise noise, bool use_velocity) : noise_(noise), use_velocity_(use_velocity) {}
-  std::unique_ptr<MotionFilter> start(const Measurement& first) const override;
-
- private:
-  MotionNoise noise_;
-  bool use_velocity_;
-};
+using CtrvModel = FilterMotionModel<CtrvFilter>;
 
 // a - b wrapped into [-pi/2, pi/2): headings equal up to a flip are the same.
 double heading_difference_mod_pi(double a, double b);
