@@ -10,6 +10,7 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "python_script.hpp"
+#include "run_flags.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/eval/evaluate.hpp"
@@ -35,19 +36,6 @@ struct EvalArgs {
   std::string events;
   unsigned threads = 0;
 };
-
-std::vector<std::string> comma_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= s.size()) {
-    const auto comma = s.find(',', start);
-    auto item = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (!item.empty()) out.push_back(std::move(item));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
 
 void run_eval(const EvalArgs& a) {
   using clock = std::chrono::steady_clock;

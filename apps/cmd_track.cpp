@@ -9,19 +9,20 @@
 #include "commands.hpp"
 #include "fusion_options.hpp"
 #include "progress.hpp"
+#include "run_flags.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/fusion/fusion_runner.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/frames.hpp"
-#include "scoretrack/io/splits.hpp"
 #include "scoretrack/tracking/track_runner.hpp"
 
 namespace scoretrack::app {
 namespace {
 
 struct TrackArgs {
-  std::string detections, frames, dataroot, version = "v1.0-trainval", split, scenes, config, output;
+  std::string detections, config, output;
+  FrameOrderFlags frame_order;
   std::vector<std::string> sets, max_distance, meta;
   std::string lifecycle, score_update, decay, max_age, min_hits, activation, deletion, detection, association,
       backprojection, classes, output_classes, max_boxes;
@@ -29,26 +30,6 @@ struct TrackArgs {
   std::string fuse;  // camera tracklets for the fusion stage
   FusionFlags fusion;
 };
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= s.size()) {
-    const auto comma = s.find(',', start);
-    const auto item = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (!item.empty()) out.push_back(item);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
-std::pair<std::string, std::string> key_value(const std::string& s, const char* flag) {
-  const auto eq = s.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw ConfigError(std::string(flag) + " expects KEY=VALUE, got '" + excerpt(s) + "'");
-  return {s.substr(0, eq), s.substr(eq + 1)};
-}
 
 tracking::TrackerConfig effective_config(const TrackArgs& a) {
   tracking::TrackerConfig c;
@@ -139,21 +120,11 @@ void run_track(const TrackArgs& a) {
         config.max_boxes_per_sample);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<io::Frame> frames = io::resolve_frames({.frames = a.frames,
-                                                            .dataroot = a.dataroot,
-                                                            .version = a.version,
-                                                            .split = a.split,
-                                                            .scenes = split_list(a.scenes)});
+  const std::vector<io::Frame> frames = a.frame_order.resolve("track");
 
   tracking::TrackRunOptions options;
   options.ignore_extra_samples = a.ignore_extra;
-  for (const auto& kv : a.meta) {
-    const auto [key, value] = key_value(kv, "--meta");
-    tracking::check_meta_key(key, "--meta ");
-    if (value != "true" && value != "false")
-      throw ConfigError("--meta " + excerpt(key) + " expects true or false");
-    options.meta_overrides[key] = value == "true";
-  }
+  options.meta_overrides = meta_overrides(a.meta);
   Progress progress("tracking");
   options.progress = [&](std::size_t done, std::size_t total) { progress.update(done, total); };
   if (!a.fuse.empty()) {
@@ -179,12 +150,7 @@ void add_track_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("track",
                                  "Track detections (CenterPoint format) into a nuScenes tracking submission");
   cmd->add_option("--detections", args->detections, "Detection submission JSON (CenterPoint output)");
-  cmd->add_option("--frames", args->frames, "CenterPoint frames_meta.json giving the frame order");
-  cmd->add_option("--dataroot", args->dataroot, "nuScenes root (frame order from the tables)");
-  cmd->add_option("--version", args->version, "Database version folder")->capture_default_str();
-  cmd->add_option("--split", args->split,
-                  "Split name (train, val, test, mini_train, mini_val, or splits.json)");
-  cmd->add_option("--scenes", args->scenes, "Comma-separated scene names instead of --split");
+  args->frame_order.add_to(cmd, "Split name (train, val, test, mini_train, mini_val, or splits.json)");
   cmd->add_option("--config", args->config, "Tracker config JSON (configs/*.json) or preset name");
   cmd->add_option("--output", args->output, "Tracking submission JSON to write");
   cmd->add_option("--lifecycle", args->lifecycle, "count | score");

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "scoretrack/sim/camera_tracker.hpp"
-#include "streamed_json_file.hpp"
+#include "submission_file.hpp"
 
 namespace scoretrack::sim {
 
@@ -18,8 +18,7 @@ class CameraTracksFileWriter {
   std::uint64_t bytes_written() const { return file_.bytes(); }
 
  private:
-  StreamedJsonFile file_;
-  bool first_ = true;
+  SubmissionFile file_;
 };
 
 }  // namespace scoretrack::sim

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "scoretrack/sim/detector.hpp"
-#include "streamed_json_file.hpp"
+#include "submission_file.hpp"
 
 namespace scoretrack::sim {
 
@@ -18,8 +18,7 @@ class DetectionFileWriter {
   std::uint64_t bytes_written() const { return file_.bytes(); }
 
  private:
-  StreamedJsonFile file_;
-  bool first_ = true;
+  SubmissionFile file_;
 };
 
 }  // namespace scoretrack::sim
