@@ -48,16 +48,4 @@ std::unique_ptr<FusionMethod> make_cbmot_fusion(const FusionConfig& config) {
   return std::make_unique<CbmotFusion>(config);
 }
 
-std::unique_ptr<FusionMethod> make_fusion_method(const FusionConfig& config) {
-  switch (config.method) {
-    case FusionMethodKind::cbmot:
-      return make_cbmot_fusion(config);
-    case FusionMethodKind::union_max:
-      return make_union_max_fusion(config);
-    case FusionMethodKind::intersection:
-      return make_intersection_fusion(config);
-  }
-  return make_cbmot_fusion(config);
-}
-
 }  // namespace scoretrack::fusion

@@ -84,9 +84,4 @@ std::vector<Match> GreedyAssociator::associate(const AssociationProblem& p) {
   return matches;
 }
 
-std::unique_ptr<Associator> make_associator(AssociationMethod method) {
-  if (method == AssociationMethod::hungarian) return std::make_unique<HungarianAssociator>();
-  return std::make_unique<GreedyAssociator>();
-}
-
 }  // namespace scoretrack::tracking

@@ -1,6 +1,6 @@
+#include "scoretrack/tracking/tracker.hpp"
 #include "scoretrack/tracking/kalman/kalman_tracker.hpp"
 #include "scoretrack/tracking/point_tracker.hpp"
-#include "scoretrack/tracking/tracker.hpp"
 
 namespace scoretrack::tracking {
 

@@ -1,0 +1,18 @@
+// The fusion methods by name (fusion_method.hpp): a new one is a file of its own and one case here.
+#include "scoretrack/fusion/fusion_method.hpp"
+
+namespace scoretrack::fusion {
+
+std::unique_ptr<FusionMethod> make_fusion_method(const FusionConfig& config) {
+  switch (config.method) {
+    case FusionMethodKind::cbmot:
+      return make_cbmot_fusion(config);
+    case FusionMethodKind::union_max:
+      return make_union_max_fusion(config);
+    case FusionMethodKind::intersection:
+      return make_intersection_fusion(config);
+  }
+  return make_cbmot_fusion(config);
+}
+
+}  // namespace scoretrack::fusion
