@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "scoretrack/tracking/motion.hpp"
-
 namespace scoretrack::tracking {
 
 PointTracker::PointTracker(TrackerConfig config)

@@ -1,4 +1,4 @@
-#include "scoretrack/tracking/motion.hpp"
+#include "scoretrack/tracking/point_tracker.hpp"
 
 #include <gtest/gtest.h>
 
