@@ -5,17 +5,20 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <unordered_map>
 
 #include "commands.hpp"
 #include "fusion_options.hpp"
 #include "progress.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/eval/cbmot_ground_truth.hpp"
 #include "scoretrack/fusion/fusion_runner.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/frames.hpp"
 #include "scoretrack/io/splits.hpp"
 #include "scoretrack/tracking/track_runner.hpp"
+#include "scoretrack/tracking/training_pairs.hpp"
 
 namespace scoretrack::app {
 namespace {
@@ -23,10 +26,11 @@ namespace {
 struct TrackArgs {
   std::string detections, frames, dataroot, version = "v1.0-trainval", split, scenes, config, output;
   std::vector<std::string> sets, max_distance, meta;
-  std::string lifecycle, score_update, decay, max_age, min_hits, activation, deletion, detection, association,
-      backprojection, classes, output_classes, max_boxes;
+  std::string lifecycle, score_update, score_model, decay, max_age, min_hits, activation, deletion, detection,
+      association, backprojection, classes, output_classes, max_boxes;
   bool sort_by_score = false, ignore_extra = false, dump_config = false;
-  std::string fuse;  // camera tracklets for the fusion stage
+  std::string fuse;            // camera tracklets for the fusion stage
+  std::string training_pairs;  // CBMOT's train_data_2input.json to write
   FusionFlags fusion;
 };
 
@@ -54,6 +58,7 @@ tracking::TrackerConfig effective_config(const TrackArgs& a) {
   tracking::TrackerConfig c;
   if (!a.config.empty()) c = tracking::load_config(a.config);  // a preset name or a file
   const std::pair<const char*, const std::string*> flags[] = {{"lifecycle", &a.lifecycle},
+                                                              {"score_model", &a.score_model},
                                                               {"score_update", &a.score_update},
                                                               {"decay", &a.decay},
                                                               {"max_age", &a.max_age},
@@ -84,7 +89,7 @@ tracking::TrackerConfig effective_config(const TrackArgs& a) {
   }
   a.fusion.apply(c);
   if (!a.fuse.empty() && !c.fusion) c.fusion = fusion::FusionConfig{};  // main.py's defaults
-  tracking::validate(c);
+  tracking::validate_runnable(c);
   return c;
 }
 
@@ -125,6 +130,16 @@ void run_track(const TrackArgs& a) {
     if (a.output.empty()) return;
   }
   if (a.detections.empty() || a.output.empty()) throw ConfigError("track needs --detections and --output");
+  if (!a.training_pairs.empty()) {
+    if (a.dataroot.empty()) throw ConfigError("--write-training-pairs needs --dataroot (the ground truth)");
+    if (!a.fuse.empty())
+      throw ConfigError("--write-training-pairs tracks without --fuse (pairs of the lidar tracker)");
+    if (config.tracker != tracking::TrackerKind::point || !config.per_class.empty() ||
+        config.association != tracking::AssociationMethod::greedy)
+      throw ConfigError(
+          "--write-training-pairs needs the point tracker with greedy association and no per_class");
+    io::check_output_file(a.training_pairs, "--write-training-pairs");
+  }
   io::check_output_file(a.output, "--output");
   for (std::size_t i = 0; i < kNumDetectionClasses && !a.output_classes.empty(); ++i) {
     const auto cls = static_cast<ObjectClass>(i);
@@ -163,7 +178,25 @@ void run_track(const TrackArgs& a) {
   if (config.fusion) {
     throw ConfigError("the config has a \"fusion\" stage: give the camera tracklets with --fuse CAMERA.json");
   }
+  // CBMOT's training pairs: the tracker's matches of each frame against main.py's ground truth.
+  std::unordered_map<std::string, std::vector<eval::CbmotGtBox>> truth;
+  std::vector<tracking::TrainingPair> pairs;
+  if (!a.training_pairs.empty()) {
+    std::vector<std::string> tokens;
+    for (const auto& f : frames) tokens.push_back(f.token);
+    truth = eval::load_cbmot_training_ground_truth(a.dataroot, a.version, tokens);
+    options.on_matches = [&](const io::Frame& frame, std::span<const tracking::MatchRecord> matches) {
+      if (!matches.empty())
+        tracking::append_training_pairs(matches, truth.at(frame.token), config.max_distance, pairs);
+    };
+  }
   const auto stats = tracking::track_file(config, a.detections, frames, a.output, options);
+  if (!a.training_pairs.empty()) {
+    io::write_file_atomically(a.training_pairs, tracking::training_pairs_json(pairs));
+    std::size_t positive = 0;
+    for (const auto& p : pairs) positive += p.positive ? 1 : 0;
+    spdlog::info("wrote {} training pairs ({} positive) -> {}", pairs.size(), positive, a.training_pairs);
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   tracking::report_track_stats(stats, config, a.detections);
@@ -188,7 +221,9 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--config", args->config, "Tracker config JSON (configs/*.json) or preset name");
   cmd->add_option("--output", args->output, "Tracking submission JSON to write");
   cmd->add_option("--lifecycle", args->lifecycle, "count | score");
-  cmd->add_option("--score-update", args->score_update, "mul | parallel | add | max");
+  cmd->add_option("--score-update", args->score_update, "mul | parallel | add | max | learned");
+  cmd->add_option("--score-model", args->score_model,
+                  "The network of --score-update learned (a JSON score model, docs/learned_update.md)");
   cmd->add_option("--decay", args->decay, "Score decay per frame (score lifecycle)");
   cmd->add_option("--max-age", args->max_age, "Frames a tracklet may age (1 = matched this frame)");
   cmd->add_option("--min-hits", args->min_hits, "Consecutive matches before a tracklet is written");
@@ -212,6 +247,9 @@ void add_track_command(CLI::App& app) {
                 "Skip detections of samples not in the frame list");
   cmd->add_flag("--dump-config", args->dump_config, "Print the effective config as JSON");
   cmd->add_option("--fuse", args->fuse, "Camera tracklets (a tracking submission) to fuse with the tracks");
+  cmd->add_option(
+      "--write-training-pairs", args->training_pairs,
+      "Also write CBMOT's training pairs of the learned update (train_data_2input.json; needs --dataroot)");
   args->fusion.add_to(cmd);
   cmd->callback([args] { run_track(*args); });
 }

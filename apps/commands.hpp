@@ -13,5 +13,6 @@ void add_persist_command(CLI::App& app);
 void add_fuse_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_learn_update_command(CLI::App& app);
 
 }  // namespace scoretrack::app

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   scoretrack::app::add_fuse_command(app);
   scoretrack::app::add_compare_command(app);
   scoretrack::app::add_render_command(app);
+  scoretrack::app::add_learn_update_command(app);
 
   // Logging goes to stderr so that stdout stays usable for tables and --dump-config.
   auto logger = spdlog::stderr_color_mt("scoretrack");

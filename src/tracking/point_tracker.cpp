@@ -8,7 +8,7 @@ namespace scoretrack::tracking {
 
 PointTracker::PointTracker(TrackerConfig config)
     : config_(std::move(config)), associator_(make_associator(config_.association)) {
-  validate(config_);
+  validate_runnable(config_);
 }
 
 Tracklet PointTracker::birth(const Box& det, double lag) const {
@@ -56,6 +56,7 @@ void PointTracker::associate_all() {
 
 const std::vector<TrackOutput>& PointTracker::step(std::span<const Box> detections, double lag) {
   out_.clear();
+  records_.clear();
   // An empty frame ends every tracklet (both references do this before filtering classes).
   if (detections.empty()) {
     tracks_.clear();
@@ -96,10 +97,12 @@ const std::vector<TrackOutput>& PointTracker::step(std::span<const Box> detectio
     t.id = old.id;
     t.age = 1;
     t.active = old.active + 1;
+    const Point2f p = back_projected_centre(t.ct, t.back, config_.backprojection);
+    records_.push_back({p.x, p.y, t.box.name, t.box.score, old.box.score});
     if (refine) {
       // The decay is applied to the tracklet's score before fusing, clipped to [0, 1] here only.
       const double b = std::clamp(old.box.score - config_.decay, 0.0, 1.0);
-      t.box.score = fuse_scores(config_.score_update, t.box.score, b);
+      t.box.score = refine_score(config_, t.box.score, b);
     }
     next_.push_back(t);
   }

@@ -60,8 +60,13 @@ std::span<const TrackOutput> FrameTracker::step(std::span<const Box> dets, doubl
   return limited_;
 }
 
-FrameLoop::FrameLoop(const TrackerConfig& config, FrameSink sink)
-    : tracker_(config), sink_(std::move(sink)) {}
+std::span<const MatchRecord> FrameTracker::last_matches() const {
+  if (trackers_.size() != 1) return {};
+  return trackers_.front()->last_matches();
+}
+
+FrameLoop::FrameLoop(const TrackerConfig& config, FrameSink sink, MatchSink matches)
+    : tracker_(config), sink_(std::move(sink)), matches_(std::move(matches)) {}
 
 void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool found) {
   if (frame.first) {
@@ -74,6 +79,7 @@ void FrameLoop::process(const io::Frame& frame, std::span<const Box> dets, bool 
   if (!found) ++stats_.frames_without_detections;
   stats_.detections_read += dets.size();
   const std::span<const TrackOutput> written = tracker_.step(dets, lag);
+  if (matches_) matches_(frame, tracker_.last_matches());
   for (const auto& b : written) {
     if (b.id >= id_written_.size())
       id_written_.resize(std::max<std::size_t>(2 * id_written_.size(), b.id + 1));
@@ -162,7 +168,7 @@ TrackRunStats track_detections(const TrackerConfig& config, const std::filesyste
                                const std::vector<io::Frame>& frames, const FrameSink& sink,
                                const TrackRunOptions& options, std::string& meta_json) {
   // The frame loop runs on the consumer thread of the read; the writer has a third.
-  FrameLoop loop(config, sink);
+  FrameLoop loop(config, sink, options.on_matches);
   const FrameReadResult read = read_frames_in_order(
       detections, frames,
       FrameReadOptions{.ignore_extra_samples = options.ignore_extra_samples,
@@ -213,7 +219,7 @@ TrackRunStats track_detection_samples(const TrackerConfig& config, const Detecti
       throw InputError(source, "sample " + token, "duplicate sample token");
   }
   meta_json = output_meta_json(detections.meta_json, options.meta_overrides, source);
-  FrameLoop loop(config, sink);
+  FrameLoop loop(config, sink, options.on_matches);
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const auto it = index.find(frames[f].token);
     if (it == index.end())

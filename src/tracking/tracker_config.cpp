@@ -94,6 +94,15 @@ std::optional<TrackerConfig> preset(std::string_view name) {
     c.min_hits = 1;
     return c;
   }
+  if (name == "cbmot-learned-fusion") {
+    // CBMOT's Results.sh line 5: the learned score update (--score_update nn), decay 0, max_age 6, then
+    // the fusion as in line 4. The model is a parameter: score_model FILE (--score-model).
+    c = *preset("cbmot-fusion");
+    c.score_update = ScoreUpdate::learned;
+    c.decay = 0.0;
+    c.max_age = 6;
+    return c;
+  }
   if (name == "cbmot-fusion") {
     // CBMOT's Results.sh line 4: line 3's tracker, then the fusion with the camera tracklets (--star True).
     c = *preset("cbmot-score");
@@ -186,8 +195,17 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
         bad(source, key, "expected \"count\" or \"score\"");
     } else if (key == "score_update") {
       const auto f = parse_score_update(text(v, source, key));
-      if (!f) bad(source, key, "expected mul, parallel, add or max");
+      if (!f) bad(source, key, "expected mul, parallel, add, max or learned");
       c.score_update = *f;
+    } else if (key == "score_model") {
+      if (v.is_null()) {
+        c.score_model.clear();
+        c.score_network.reset();
+      } else {
+        c.score_model = text(v, source, key);
+        if (c.score_model.empty()) bad(source, key, "expected the path of a score model file");
+        c.score_network = std::make_shared<const ScoreModel>(ScoreModel::load(c.score_model));
+      }
     } else if (key == "decay") {
       c.decay = number(v, source, key);
     } else if (key == "max_age") {
@@ -302,6 +320,7 @@ nlohmann::json to_json(const TrackerConfig& c) {
   j["backprojection"] = c.backprojection == Backprojection::centerpoint ? "centerpoint" : "cbmot";
   j["lifecycle"] = c.lifecycle == Lifecycle::count ? "count" : "score";
   j["score_update"] = std::string(score_update_name(c.score_update));
+  if (!c.score_model.empty()) j["score_model"] = c.score_model;  // absent from the closed-form configs
   j["decay"] = c.decay;
   j["max_age"] = c.max_age;
   j["min_hits"] = c.min_hits;
@@ -423,6 +442,17 @@ void validate(const TrackerConfig& c) {
     if (*t && !std::isfinite(**t)) fail("thresholds must be finite numbers or null");
   }
   kalman::validate(c.kalman);
+}
+
+void validate_runnable(const TrackerConfig& c) {
+  validate(c);
+  const auto check = [](const TrackerConfig& t) {
+    if (t.lifecycle == Lifecycle::score && t.score_update == ScoreUpdate::learned && !t.score_network)
+      throw ConfigError(
+          "invalid tracker config: score_update learned needs a model: score_model FILE (--score-model)");
+  };
+  check(c);
+  for (const auto& e : c.per_class) check(e.config);
 }
 
 TrackerConfig load_config(const std::string& name_or_path) {

@@ -32,7 +32,9 @@ TEST(ScoreUpdate, ParsesShortAndReferenceNames) {
   EXPECT_EQ(parse_score_update("parallel_addition"), ScoreUpdate::parallel_addition);
   EXPECT_EQ(parse_score_update("add"), ScoreUpdate::addition);
   EXPECT_EQ(parse_score_update("max"), ScoreUpdate::max);
-  EXPECT_FALSE(parse_score_update("nn").has_value());
+  EXPECT_EQ(parse_score_update("learned"), ScoreUpdate::learned);
+  EXPECT_EQ(parse_score_update("nn"), ScoreUpdate::learned);  // CBMOT's --score_update nn
+  EXPECT_FALSE(parse_score_update("neural").has_value());
 }
 
 }  // namespace

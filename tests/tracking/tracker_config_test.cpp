@@ -12,7 +12,7 @@ namespace {
 const std::string kConfigs = std::string(SCORETRACK_SOURCE_DIR) + "/configs/";
 
 TEST(TrackerConfig, ShippedPresetFilesEqualTheBuiltInPresets) {
-  for (const char* name : {"centerpoint", "cbmot-count", "cbmot-score"}) {
+  for (const char* name : {"centerpoint", "cbmot-count", "cbmot-score", "cbmot-learned-fusion"}) {
     const auto from_file = load_config_file(kConfigs + name + ".json");
     EXPECT_EQ(to_json(from_file), to_json(*preset(name))) << name;
   }
@@ -45,7 +45,7 @@ TEST(TrackerConfig, UnknownKeysAndBadValuesAreErrorsNamingTheKey) {
   EXPECT_NE(bad(R"({"decay": "x"})").find("decay"), std::string::npos);
   EXPECT_NE(bad(R"({"decay": 1.5})").find("decay"), std::string::npos);
   EXPECT_NE(bad(R"({"max_distance": {"plane": 2}})").find("plane"), std::string::npos);
-  EXPECT_NE(bad(R"({"score_update": "nn"})").find("score_update"), std::string::npos);
+  EXPECT_NE(bad(R"({"score_update": "neural"})").find("score_update"), std::string::npos);
   EXPECT_NE(bad(R"({"max_age": 0})").find("max_age"), std::string::npos);
   EXPECT_NE(bad(R"({"output_classes": ["barrier"]})").find("barrier"), std::string::npos);
 }

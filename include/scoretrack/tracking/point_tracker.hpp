@@ -36,6 +36,8 @@ class PointTracker final : public Tracker {
   // is valid until the next call.
   const std::vector<TrackOutput>& step(std::span<const Box> detections, double lag) override;
 
+  std::span<const MatchRecord> last_matches() const override { return records_; }
+
   const std::vector<Tracklet>& tracklets() const { return tracks_; }
   const TrackerConfig& config() const { return config_; }
 
@@ -52,6 +54,7 @@ class PointTracker final : public Tracker {
   std::vector<Tracklet> candidates_;
   std::vector<Tracklet> next_;
   std::vector<Match> matches_;
+  std::vector<MatchRecord> records_;
   std::vector<TrackOutput> out_;
   std::vector<int> class_dets_, class_tracks_;
   std::vector<Point2f> det_points_, track_points_;

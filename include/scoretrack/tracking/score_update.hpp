@@ -1,13 +1,14 @@
 #pragma once
 // How a matched tracklet's score is refined (Benbarka et al. 2021): a = the new detection's score,
-// b = the tracklet's score after the per-frame decay.
+// b = the tracklet's score after the per-frame decay. `learned` (CBMOT's network, Gherri et al. 2021) needs
+// its model: refine_score (tracker_config.hpp) evaluates it; fuse_scores covers the closed forms.
 #include <algorithm>
 #include <optional>
 #include <string_view>
 
 namespace scoretrack::tracking {
 
-enum class ScoreUpdate { multiplication, parallel_addition, addition, max };
+enum class ScoreUpdate { multiplication, parallel_addition, addition, max, learned };
 
 constexpr double fuse_scores(ScoreUpdate f, double a, double b) {
   switch (f) {
@@ -23,6 +24,8 @@ constexpr double fuse_scores(ScoreUpdate f, double a, double b) {
       return std::clamp(a + b, 0.0, 1.0);
     case ScoreUpdate::max:
       return std::max(a, b);
+    case ScoreUpdate::learned:
+      break;
   }
   return a;
 }
@@ -33,6 +36,7 @@ constexpr std::optional<ScoreUpdate> parse_score_update(std::string_view s) {
   if (s == "parallel" || s == "parallel_addition") return ScoreUpdate::parallel_addition;
   if (s == "add" || s == "addition") return ScoreUpdate::addition;
   if (s == "max") return ScoreUpdate::max;
+  if (s == "learned" || s == "nn") return ScoreUpdate::learned;
   return std::nullopt;
 }
 
@@ -46,6 +50,8 @@ constexpr std::string_view score_update_name(ScoreUpdate f) {
       return "add";
     case ScoreUpdate::max:
       return "max";
+    case ScoreUpdate::learned:
+      return "learned";
   }
   return "mul";
 }

@@ -19,10 +19,14 @@
 
 namespace scoretrack::tracking {
 
+// Receives each frame's detection-tracklet matches (track --write-training-pairs).
+using MatchSink = std::function<void(const io::Frame& frame, std::span<const MatchRecord> matches)>;
+
 struct TrackRunOptions {
   bool ignore_extra_samples = false;  // detections of samples outside the frame list are otherwise an error
   std::map<std::string, bool> meta_overrides;                         // e.g. {"use_camera": true}
   std::function<void(std::size_t done, std::size_t total)> progress;  // called once per frame
+  MatchSink on_matches;  // a config with a single tracker only (no per_class entries)
 };
 
 struct TrackRunStats {
@@ -50,6 +54,8 @@ class FrameTracker {
   void reset();
   // The boxes to write for this frame; valid until the next call.
   std::span<const TrackOutput> step(std::span<const Box> detections, double lag);
+  // The last step's matches of the single tracker (empty with per_class trackers).
+  std::span<const MatchRecord> last_matches() const;
   std::uint64_t boxes_dropped_over_limit() const { return boxes_dropped_; }
   std::size_t samples_over_limit() const { return samples_over_limit_; }
 
@@ -67,13 +73,14 @@ class FrameTracker {
 // boxes to the sink. Frames are pushed in order.
 class FrameLoop {
  public:
-  FrameLoop(const TrackerConfig& config, FrameSink sink);
+  FrameLoop(const TrackerConfig& config, FrameSink sink, MatchSink matches = {});
   void process(const io::Frame& frame, std::span<const Box> detections, bool found);
   TrackRunStats stats() const;
 
  private:
   FrameTracker tracker_;
   FrameSink sink_;
+  MatchSink matches_;
   double last_timestamp_ = 0;
   TrackRunStats stats_;
   std::vector<bool> id_written_;

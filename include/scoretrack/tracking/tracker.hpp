@@ -11,6 +11,16 @@ namespace scoretrack::tracking {
 
 using TrackOutput = TrackedBox;
 
+// A detection-tracklet match of the last frame, as CBMOT's training pairs see it (tracker.py tain_data):
+// the detection's back-projected centre (float32), class and score, and the tracklet's score before this
+// frame's decay and update.
+struct MatchRecord {
+  float x = 0, y = 0;
+  ObjectClass cls = ObjectClass::car;
+  double detection_score = 0;
+  double track_score = 0;
+};
+
 class Tracker {
  public:
   virtual ~Tracker() = default;
@@ -19,6 +29,8 @@ class Tracker {
   // One frame (lag in seconds since the previous frame of the scene); returns the boxes to write, valid
   // until the next call.
   virtual const std::vector<TrackOutput>& step(std::span<const Box> detections, double lag) = 0;
+  // The matches of the last step in the reference order (by detection); empty where not recorded.
+  virtual std::span<const MatchRecord> last_matches() const { return {}; }
 };
 
 // The point tracker ("tracker": "point", the presets) or the Kalman tracker ("tracker": "kalman").

@@ -3,6 +3,7 @@
 // checked against the schema (unknown keys, wrong types and out-of-range values are ConfigErrors), and
 // printable back as JSON (--dump-config).
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,6 +14,7 @@
 #include "scoretrack/core/classes.hpp"
 #include "scoretrack/fusion/fusion_config.hpp"
 #include "scoretrack/tracking/kalman/kalman_config.hpp"
+#include "scoretrack/tracking/score_model.hpp"
 #include "scoretrack/tracking/score_update.hpp"
 
 namespace scoretrack::tracking {
@@ -41,6 +43,10 @@ struct TrackerConfig {
 
   Lifecycle lifecycle = Lifecycle::count;
   ScoreUpdate score_update = ScoreUpdate::multiplication;
+  // The network of score_update "learned": its file (JSON "score_model", as given) and its weights, read
+  // when the key is set. Shared between copies of the config: it is never changed after loading.
+  std::string score_model;
+  std::shared_ptr<const ScoreModel> score_network;
   double decay = 0.0;
   int max_age = 3;
   int min_hits = 1;
@@ -89,5 +95,16 @@ nlohmann::json to_json(const TrackerConfig& config);
 void set_parameter(TrackerConfig& config, std::string_view name, std::string_view value);
 
 void validate(const TrackerConfig& config);
+// A tracker can run the config: validate, and score_update "learned" in the score lifecycle has a model
+// (the check is left out of validate so that a preset can be loaded before its model is given).
+void validate_runnable(const TrackerConfig& config);
+
+// A matched tracklet's new score in the score lifecycle: `decayed_track` (the tracklet's score after the
+// decay, clipped) refined with the detection's score by config.score_update.
+inline double refine_score(const TrackerConfig& config, double detection_score, double decayed_track) {
+  if (config.score_update == ScoreUpdate::learned)
+    return static_cast<double>(config.score_network->score(decayed_track, detection_score));
+  return fuse_scores(config.score_update, detection_score, decayed_track);
+}
 
 }  // namespace scoretrack::tracking

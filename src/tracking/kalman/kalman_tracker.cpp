@@ -24,7 +24,7 @@ BevBox KalmanTracklet::predicted_bev() const {
 }
 
 KalmanTracker::KalmanTracker(TrackerConfig config) : config_(std::move(config)) {
-  validate(config_);
+  validate_runnable(config_);
   const KalmanConfig& k = config_.kalman;
   for (std::size_t c = 0; c < kNumDetectionClasses; ++c) {
     models_[c] = make_motion_model(k.classes[c].motion, k.classes[c].noise, k.use_velocity);

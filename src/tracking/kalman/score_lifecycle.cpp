@@ -17,7 +17,7 @@ LifeState born(const TrackerConfig& c, double detection_score, bool without_trac
 LifeState matched(const TrackerConfig& c, const LifeState& old, double detection_score) {
   LifeState s;
   s.score = c.lifecycle == Lifecycle::score
-                ? fuse_scores(c.score_update, detection_score, std::clamp(old.score - c.decay, 0.0, 1.0))
+                ? refine_score(c, detection_score, std::clamp(old.score - c.decay, 0.0, 1.0))
                 : detection_score;
   s.age = 1;
   s.active = old.active + 1;
