@@ -205,7 +205,9 @@ frames: the frame order as a frames_meta.json path, a list of {"token", "timesta
     or {"frames": [...]}; or instead dataroot (+ version) with split or scenes (a list of scene names).
 config: None (the defaults), a preset name ("centerpoint", "cbmot-count", "cbmot-score", "cbmot-fusion"
     with camera), a config file (e.g. configs/scoretrack.json, the Kalman tracker)
-    path, or a dict in the config file schema (e.g. {"preset": "cbmot-score", "decay": 0.15}).
+    path, or a dict in the config file schema (e.g. {"preset": "cbmot-score", "decay": 0.15}; the learned
+    score update: {"preset": "cbmot-score", "score_update": "learned", "score_model": "model.json"},
+    docs/learned_update.md).
 ignore_extra_samples: skip detections of samples outside the frame list instead of raising.
 meta: overrides of the output's meta flags, e.g. {"use_camera": True}.
 camera: camera tracklets (a tracking submission path) to fuse with the tracks, as `track --fuse`; required

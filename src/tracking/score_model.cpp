@@ -107,10 +107,12 @@ float activate(const DenseLayer& l, float x) {
       return x > 0.0f ? x : 0.0f;
     case Activation::leaky_relu:
       return x > 0.0f ? x : x * l.negative_slope;
+    // In double, rounded once: the float32 result does not depend on a libm's float functions (a NumPy
+    // re-implementation gets the same bits), and is within an ulp of torch's.
     case Activation::tanh:
-      return std::tanh(x);
+      return static_cast<float>(std::tanh(static_cast<double>(x)));
     case Activation::sigmoid:
-      return 1.0f / (1.0f + std::exp(-x));
+      return static_cast<float>(1.0 / (1.0 + std::exp(-static_cast<double>(x))));
   }
   return x;
 }

@@ -2,7 +2,8 @@
 
 The model is the small fixed one in tests/tracking/data (2 -> 6 leaky_relu -> 5 relu -> 4 tanh -> 1 sigmoid).
 NumPy evaluates it in float32 in torch's order for one input row (the products summed over the inputs in
-order, then the bias added), which is the order scoretrack documents: the scores must be equal bit for bit.
+order, then the bias added; tanh and sigmoid in float64 rounded once), which is the order scoretrack
+documents: the scores must be equal bit for bit.
 """
 
 import json
@@ -30,10 +31,10 @@ def numpy_score(model, track_score, detection_score):
             y = np.where(y > 0, y, y * np.float32(layer["negative_slope"]))
         elif act == "relu":
             y = np.where(y > 0, y, np.float32(0))
-        elif act == "tanh":
-            y = np.tanh(y)
+        elif act == "tanh":  # tanh and sigmoid in float64, rounded once to float32 (as scoretrack does)
+            y = np.tanh(y.astype(np.float64)).astype(np.float32)
         elif act == "sigmoid":
-            y = np.float32(1) / (np.float32(1) + np.exp(-y))
+            y = (1.0 / (1.0 + np.exp(-y.astype(np.float64)))).astype(np.float32)
         x = y.astype(np.float32)
     return float(x[0])
 
