@@ -110,6 +110,24 @@ TEST(LearnedUpdateCli, PresetTakesTheModelAsAParameter) {
   EXPECT_NE(read_file(out), learned);
 }
 
+TEST(LearnedUpdateCli, SweepsOverModelFiles) {
+  TempDir tmp;
+  const auto table = (tmp.path() / "table.json").string();
+  ASSERT_EQ(run("-q learn-update --method isotonic --pairs " + kCbmotPairs + " --out " + table).exit_code, 0);
+  const auto config =
+      tmp.write("learned.json",
+                R"({"preset": "cbmot-score", "score_update": "learned", "decay": 0, "max_age": 6})")
+          .string();
+  const auto out = (tmp.path() / "sweep").string();
+  const auto r =
+      run("-q sweep --detections " + kData + "/detections.json --dataroot " + kData + " --config " + config +
+          " --grid score_model=" + kSmallModel + "," + table + " --jobs 1 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = read_file(out + "/results.csv");
+  EXPECT_NE(csv.find("\n0," + kSmallModel + ","), std::string::npos) << csv.substr(0, 300);
+  EXPECT_NE(csv.find("\n1," + table + ","), std::string::npos) << csv.substr(0, 300);
+}
+
 TEST(LearnedUpdateCli, BadModelFilesAreOneLineErrorsNamingTheFile) {
   TempDir tmp;
   const auto out = (tmp.path() / "t.json").string();
