@@ -49,8 +49,8 @@ struct NetworkTrainingOptions {
 
 ScoreModel fit_network(const std::vector<TrainingPair>& pairs, const NetworkTrainingOptions& options);
 
-// A (bins + 1) x (bins + 1) grid of knots over [0, 1]^2; `weight_floor` pseudo-counts of the global
-// true-positive rate per knot keep empty cells defined.
+// A (bins + 1) x (bins + 1) grid of knots over [0, 1]^2, each pair counted at its nearest knot; half a
+// pseudo-pair of the overall true-positive rate per knot keeps empty knots defined.
 ScoreModel fit_isotonic_table(const std::vector<TrainingPair>& pairs, int bins = 20);
 
 // The mean SmoothL1 loss of a model on pairs (no augmentation), and the fraction classified right at 0.5.
