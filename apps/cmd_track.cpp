@@ -112,7 +112,8 @@ void run_track(const TrackArgs& a) {
   }
   if (a.detections.empty() || a.output.empty()) throw ConfigError("track needs --detections and --output");
   if (!a.training_pairs.empty()) {
-    if (a.dataroot.empty()) throw ConfigError("--write-training-pairs needs --dataroot (the ground truth)");
+    if (a.frame_order.dataroot.empty())
+      throw ConfigError("--write-training-pairs needs --dataroot (the ground truth)");
     if (!a.fuse.empty())
       throw ConfigError("--write-training-pairs tracks without --fuse (pairs of the lidar tracker)");
     if (config.tracker != tracking::TrackerKind::point || !config.per_class.empty() ||
@@ -155,7 +156,7 @@ void run_track(const TrackArgs& a) {
   if (!a.training_pairs.empty()) {
     std::vector<std::string> tokens;
     for (const auto& f : frames) tokens.push_back(f.token);
-    truth = eval::load_cbmot_training_ground_truth(a.dataroot, a.version, tokens);
+    truth = eval::load_cbmot_training_ground_truth(a.frame_order.dataroot, a.frame_order.version, tokens);
     options.on_matches = [&](const io::Frame& frame, std::span<const tracking::MatchRecord> matches) {
       if (!matches.empty())
         tracking::append_training_pairs(matches, truth.at(frame.token), config.max_distance, pairs);

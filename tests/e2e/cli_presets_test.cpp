@@ -62,10 +62,16 @@ TEST(Presets, EveryTrackerPresetByNameFromAnyFolderEqualsItsFile) {
   TempDir elsewhere;
   const auto names = shipped_tracker_presets();
   ASSERT_GE(names.size(), 6u);
+  // The learned score update's presets take the network as a parameter.
+  const std::string model =
+      " --score-model " + std::string(SCORETRACK_SOURCE_DIR) + "/tests/tracking/data/score_model_small.json";
   for (const auto& name : names) {
-    const CommandResult by_name = run_in(elsewhere.path(), "track --config " + name + " --dump-config");
+    const bool learned = read_file(kConfigs / (name + ".json")).find("\"learned\"") != std::string::npos;
+    const std::string extra = learned ? model : "";
+    const CommandResult by_name =
+        run_in(elsewhere.path(), "track --config " + name + extra + " --dump-config");
     const CommandResult by_file =
-        run("track --config " + (kConfigs / (name + ".json")).string() + " --dump-config");
+        run("track --config " + (kConfigs / (name + ".json")).string() + extra + " --dump-config");
     ASSERT_EQ(by_file.exit_code, 0) << name << ": " << by_file.output;
     ASSERT_EQ(by_name.exit_code, 0) << name << ": " << by_name.output;
     EXPECT_EQ(by_name.output, by_file.output) << name;
