@@ -59,6 +59,24 @@ void read_exact(int fd, char* out, std::uint64_t offset, std::size_t size, const
   }
 }
 
+void append_utf8(std::string& out, std::uint32_t cp) {
+  if (cp < 0x80) {
+    out.push_back(static_cast<char>(cp));
+  } else if (cp < 0x800) {
+    out.push_back(static_cast<char>(0xC0 | (cp >> 6)));
+    out.push_back(static_cast<char>(0x80 | (cp & 0x3F)));
+  } else if (cp < 0x10000) {
+    out.push_back(static_cast<char>(0xE0 | (cp >> 12)));
+    out.push_back(static_cast<char>(0x80 | ((cp >> 6) & 0x3F)));
+    out.push_back(static_cast<char>(0x80 | (cp & 0x3F)));
+  } else {
+    out.push_back(static_cast<char>(0xF0 | (cp >> 18)));
+    out.push_back(static_cast<char>(0x80 | ((cp >> 12) & 0x3F)));
+    out.push_back(static_cast<char>(0x80 | ((cp >> 6) & 0x3F)));
+    out.push_back(static_cast<char>(0x80 | (cp & 0x3F)));
+  }
+}
+
 // Sequential reader of the top-level structure in fixed-size blocks.
 class BlockScanner {
  public:
@@ -101,20 +119,45 @@ class BlockScanner {
     ++pos_;
   }
 
-  std::string read_string() {
+  // One JSON string (RFC 8259): escapes decoded, \uXXXX (and surrogate pairs) to UTF-8. If `raw`, its
+  // text as in the file is appended to it. Fails on what no JSON parser accepts: control characters,
+  // bad escapes, lone surrogates, invalid UTF-8.
+  std::string read_string(std::string* raw = nullptr) {
     skip_ws();
     if (peek() != '"') fail("expected a string");
     ++pos_;
+    if (raw) raw->push_back('"');
+    const auto take = [&] {
+      const char c = next();
+      if (raw) raw->push_back(c);
+      return c;
+    };
+    const auto hex4 = [&] {
+      unsigned v = 0;
+      for (int k = 0; k < 4; ++k) {
+        const char h = take();
+        v <<= 4;
+        if (h >= '0' && h <= '9')
+          v |= static_cast<unsigned>(h - '0');
+        else if (h >= 'a' && h <= 'f')
+          v |= static_cast<unsigned>(h - 'a' + 10);
+        else if (h >= 'A' && h <= 'F')
+          v |= static_cast<unsigned>(h - 'A' + 10);
+        else
+          fail("bad \\u escape in a string");
+      }
+      return v;
+    };
     std::string s;
     for (;;) {
-      const char c = next();
-      if (c == '"') return s;
-      if (static_cast<unsigned char>(c) < 0x20) fail("control character in string");
+      const char c = take();
+      if (c == '"') break;
+      if (static_cast<unsigned char>(c) < 0x20) fail("control character in a string");
       if (c != '\\') {
         s.push_back(c);
         continue;
       }
-      const char e = next();
+      const char e = take();
       switch (e) {
         case '"':
         case '\\':
@@ -137,27 +180,23 @@ class BlockScanner {
           s.push_back('\t');
           break;
         case 'u': {
-          unsigned v = 0;
-          for (int k = 0; k < 4; ++k) {
-            const char h = next();
-            v <<= 4;
-            if (h >= '0' && h <= '9')
-              v |= static_cast<unsigned>(h - '0');
-            else if (h >= 'a' && h <= 'f')
-              v |= static_cast<unsigned>(h - 'a' + 10);
-            else if (h >= 'A' && h <= 'F')
-              v |= static_cast<unsigned>(h - 'A' + 10);
-            else
-              fail("bad \\u escape");
+          std::uint32_t v = hex4();
+          if (v >= 0xDC00 && v <= 0xDFFF) fail("lone low surrogate \\u escape in a string");
+          if (v >= 0xD800 && v <= 0xDBFF) {
+            if (take() != '\\' || take() != 'u') fail("lone high surrogate \\u escape in a string");
+            const std::uint32_t low = hex4();
+            if (low < 0xDC00 || low > 0xDFFF) fail("lone high surrogate \\u escape in a string");
+            v = 0x10000 + ((v - 0xD800) << 10) + (low - 0xDC00);
           }
-          if (v >= 0x80) fail("non-ASCII \\u escape in a key");
-          s.push_back(static_cast<char>(v));
+          append_utf8(s, v);
           break;
         }
         default:
-          fail("bad escape in string");
+          fail("bad escape in a string");
       }
     }
+    if (!simdjson::validate_utf8(s.data(), s.size())) fail("invalid UTF-8 in a string");
+    return s;
   }
 
   // Skips one value; if `capture`, appends its text. Returns the value's start offset.
@@ -179,8 +218,7 @@ class BlockScanner {
       }
     }
     if (c == '"') {
-      const std::string s = read_string();
-      if (capture) capture->append("\"" + s + "\"");
+      read_string(capture);
       return start;
     }
     if (c == ']' || c == '}' || c == ',' || c == ':') fail("expected a value");
