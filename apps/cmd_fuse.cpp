@@ -9,6 +9,7 @@
 #include "fusion_options.hpp"
 #include "progress.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/fusion/fusion_runner.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/frames.hpp"
@@ -55,10 +56,11 @@ tracking::TrackerConfig fuse_config(const FuseArgs& a) {
   if (!a.max_boxes.empty()) tracking::set_parameter(c, "max_boxes_per_sample", a.max_boxes);
   for (const auto& kv : a.sets) {
     const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) throw ConfigError("--set expects KEY=VALUE, got '" + kv + "'");
+    if (eq == std::string::npos || eq == 0)
+      throw ConfigError("--set expects KEY=VALUE, got " + in_quotes(kv));
     const std::string name = kv.substr(0, eq);
     if (!name.starts_with("fusion.") && name != "output_classes" && name != "max_boxes_per_sample")
-      throw ConfigError("fuse --set " + name +
+      throw ConfigError("fuse --set " + excerpt(name) +
                         ": only fusion.*, output_classes and max_boxes_per_sample apply");
     tracking::set_parameter(c, name, kv.substr(eq + 1));
   }
@@ -111,8 +113,9 @@ void run_fuse(const FuseArgs& a) {
     const std::string key = kv.substr(0, eq), value = eq == std::string::npos ? "" : kv.substr(eq + 1);
     if (key != "use_camera" && key != "use_lidar" && key != "use_radar" && key != "use_map" &&
         key != "use_external")
-      throw ConfigError("--meta " + key + ": not a nuScenes meta key");
-    if (value != "true" && value != "false") throw ConfigError("--meta " + key + " expects true or false");
+      throw ConfigError("--meta " + excerpt(key) + ": not a nuScenes meta key");
+    if (value != "true" && value != "false")
+      throw ConfigError("--meta " + excerpt(key) + " expects true or false");
     options.meta_overrides[key] = value == "true";
   }
   Progress progress("fusing");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/tracking/tracker_config.hpp"
 
 namespace scoretrack::app {
@@ -55,7 +56,7 @@ struct FusionFlags {
       for (const auto& kv : list) {
         const auto eq = kv.find('=');
         if (eq == std::string::npos || eq == 0)
-          throw ConfigError(std::string(flag) + " expects CLASS=METRES, got '" + kv + "'");
+          throw ConfigError(std::string(flag) + " expects CLASS=METRES, got " + in_quotes(kv));
         tracking::set_parameter(c, std::string("fusion.") + key + "." + kv.substr(0, eq), kv.substr(eq + 1));
       }
     };

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/core/interrupt.hpp"
 
 namespace scoretrack::eval {
@@ -172,7 +173,7 @@ std::size_t TableStream::for_each(const RecordFn& fn) {
 
 void RecordReader::fail(std::string_view key, std::string_view what) const {
   throw InputError(table_.string(), "record " + std::to_string(index_),
-                   "field '" + std::string(key) + "': " + std::string(what));
+                   "field " + in_quotes(key) + ": " + std::string(what));
 }
 
 std::string_view RecordReader::string(std::string_view key) {

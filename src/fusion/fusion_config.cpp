@@ -4,12 +4,13 @@
 #include <nlohmann/json.hpp>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 namespace scoretrack::fusion {
 namespace {
 
 [[noreturn]] void bad(const std::string& source, std::string_view key, const std::string& what) {
-  throw ConfigError(concat(source, ": \"fusion.", key, "\": ", what));
+  throw ConfigError(concat(source, ": \"fusion.", excerpt(key), "\": ", what));
 }
 
 double number(const nlohmann::json& j, const std::string& source, std::string_view key) {
@@ -34,7 +35,7 @@ void gates(const nlohmann::json& j, std::array<double, kNumDetectionClasses>& ou
   if (!j.is_object()) bad(source, key, "expected an object {class: metres}");
   for (const auto& [cls, d] : j.items()) {
     const auto c = parse_class(cls);
-    if (!c) bad(source, key, "unknown class \"" + cls + "\"");
+    if (!c) bad(source, key, "unknown class \"" + excerpt(cls) + "\"");
     out[class_index(*c)] = number(d, source, concat(key, ".", cls));
   }
 }

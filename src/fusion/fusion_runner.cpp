@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/fusion/second_source_file.hpp"
 #include "scoretrack/io/tracking_writer.hpp"
 
@@ -124,7 +125,7 @@ FusionRunStats fuse_files(const FusionConfig& fusion, const std::filesystem::pat
   for (const auto& s : first.samples()) {
     if (tokens.count(s.token)) continue;
     if (!options.ignore_extra_samples) {
-      throw InputError(first_path.string(), "sample " + s.token,
+      throw InputError(first_path.string(), sample_place(s.token),
                        "not in the frame list (use --ignore-extra-samples to skip such samples)");
     }
     ++stats.extra_samples;

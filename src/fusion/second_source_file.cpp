@@ -4,6 +4,7 @@
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 namespace scoretrack::fusion {
 
@@ -26,7 +27,7 @@ std::int64_t SceneIdMap::id(std::string_view tracking_id) {
 
 void check_fusion_box(const io::SubmissionBox& box, const std::string& file, const std::string& token,
                       std::size_t index) {
-  const auto where = "sample " + token + ", box " + std::to_string(index);
+  const auto where = sample_place(token) + ", box " + std::to_string(index);
   if (!box.has_score) throw InputError(file, where, "missing field \"tracking_score\"");
   if (!(box.score >= 0.0 && box.score <= 1.0))
     throw InputError(file, where, "\"tracking_score\" must be in [0, 1], is " + std::to_string(box.score));
@@ -43,14 +44,14 @@ SecondSourceFile::SecondSourceFile(const std::filesystem::path& path, const std:
   for (const auto& f : frames) {
     tokens.insert(f.token);
     if (!reader_.find(f.token)) {
-      throw InputError(path.string(), "sample " + f.token,
+      throw InputError(path.string(), sample_place(f.token),
                        "missing: the fused tracklets must cover every sample of the frame list");
     }
   }
   for (const auto& s : reader_.samples()) {
     if (tokens.count(s.token)) continue;
     if (!ignore_extra_samples) {
-      throw InputError(path.string(), "sample " + s.token,
+      throw InputError(path.string(), sample_place(s.token),
                        "not in the frame list (use --ignore-extra-samples to skip such samples)");
     }
     ++extra_;

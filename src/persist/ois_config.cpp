@@ -124,7 +124,8 @@ OisConfig load_ois_config(const std::filesystem::path& path) {
   if (const auto p = doc.find("preset"); p != doc.end()) {
     const std::string name = read_string(*p, where, "preset");
     const auto base = ois_preset(name);
-    require(base.has_value(), where, "preset", "unknown preset '" + name + "' (known: ois, ois-clean)");
+    require(base.has_value(), where, "preset",
+            "unknown preset " + in_quotes(name) + " (known: ois, ois-clean)");
     c = *base;
   }
   for (const auto& [key, value] : doc.items()) {
@@ -169,7 +170,7 @@ OisConfig load_ois_config(const std::filesystem::path& path) {
     } else if (key == "overlap_min_extent") {
       c.overlap_min_extent = read_number(value, where, key);
     } else {
-      throw ConfigError(where + "unknown key '" + key + "' (known: " + kKnownKeys + ")");
+      throw ConfigError(where + "unknown key " + in_quotes(key) + " (known: " + kKnownKeys + ")");
     }
   }
   try {

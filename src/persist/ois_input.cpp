@@ -156,7 +156,8 @@ std::vector<OisSequence> parse_ois_input(const std::string& text, const std::str
     const std::string name = at.string(at.field(sq, "name"), "name");
     if (name.empty()) at.fail("name: empty");
     if (!names.insert(name).second) at.fail("name: duplicate sequence name '" + excerpt(name) + "'");
-    out.push_back(read_sequence(at.field(sq, "frames"), name, top_camera, top.at("sequence '" + name + "'")));
+    out.push_back(
+        read_sequence(at.field(sq, "frames"), name, top_camera, top.at("sequence " + in_quotes(name))));
   }
   return out;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/sweep/detection_store.hpp"
 
 namespace scoretrack::sweep {
@@ -172,7 +173,7 @@ std::optional<std::uint64_t> available_memory_bytes(std::string* source) {
 
 std::uint64_t parse_memory_size(const std::string& text) {
   const auto bad = [&] {
-    return ConfigError("--mem: expected a size such as 6G, 6000M or 6000 (MB), got '" + text + "'");
+    return ConfigError("--mem: expected a size such as 6G, 6000M or 6000 (MB), got " + in_quotes(text));
   };
   if (text.empty()) throw bad();
   double value = 0;

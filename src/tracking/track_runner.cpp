@@ -204,13 +204,13 @@ TrackRunStats track_detection_samples(const TrackerConfig& config, const Detecti
     const std::string& token = detections.samples[i].first;
     if (!frame_tokens.count(token)) {
       if (!options.ignore_extra_samples) {
-        throw InputError(source, "sample " + token,
+        throw InputError(source, sample_place(token),
                          "not in the frame list (use --ignore-extra-samples to skip such samples)");
       }
       ++extra;
     }
     if (!index.emplace(token, i).second)
-      throw InputError(source, "sample " + token, "duplicate sample token");
+      throw InputError(source, sample_place(token), "duplicate sample token");
   }
   meta_json = output_meta_json(detections.meta_json, options.meta_overrides, source);
   FrameLoop loop(config, sink);
@@ -276,7 +276,7 @@ FrameReadResult read_frames_in_order(const std::filesystem::path& detections,
   io::ScanVisitor visitor;
   visitor.parse_now = [&](std::string_view token) {
     if (!frame_tokens.count(token) && !options.ignore_extra_samples) {
-      throw InputError(detections.string(), "sample " + excerpt(token),
+      throw InputError(detections.string(), sample_place(token),
                        "not in the frame list (use --ignore-extra-samples to skip such samples)");
     }
     return next < frames.size() && frames[next].token == token;

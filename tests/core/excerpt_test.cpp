@@ -24,5 +24,13 @@ TEST(Excerpt, NeverCutsInsideAUtf8CharacterAndKeepsTheMessageOnOneLine) {
   EXPECT_EQ(excerpt("line\nbreak\x7F"), "line\\x0Abreak\\x7F");
 }
 
+TEST(Excerpt, SamplePlacesAndQuotedValuesAreExcerpts) {
+  EXPECT_EQ(sample_place("s1"), "sample s1");
+  EXPECT_EQ(sample_place(std::string(1'000'000, 't')),
+            "sample " + std::string(64, 't') + "... (1000000 bytes)");
+  EXPECT_EQ(in_quotes("car"), "'car'");
+  EXPECT_EQ(in_quotes(std::string(100, 'x') + "\n"), "'" + std::string(64, 'x') + "... (101 bytes)'");
+}
+
 }  // namespace
 }  // namespace scoretrack

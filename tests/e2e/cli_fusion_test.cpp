@@ -141,4 +141,62 @@ TEST_F(FusionCli, FusionFlagsAndSetReachTheConfig) {
   EXPECT_EQ(j["fusion"]["relink"], "none");
 }
 
+// A 10 MB token in the error line of any reader of the fusion stage would flood the terminal and the logs.
+TEST_F(FusionCli, EveryFusionReaderQuotesOnlyAnExcerptOfAHugeToken) {
+  const std::string huge(10 << 20, 'x');
+  const auto with_huge = [&](const std::string& name, const std::string& file) {
+    std::string text = read_file(file);
+    const auto at = text.find('{', text.find("\"results\""));
+    EXPECT_NE(at, std::string::npos) << file;
+    text.insert(at + 1, "\"" + huge + "\": [], ");
+    return tmp_.write(name, text).string();
+  };
+  const auto expect_excerpt = [&](const scoretrack::testing::CommandResult& r, const std::string& file) {
+    EXPECT_EQ(r.exit_code, 3) << r.output.substr(0, 400);
+    EXPECT_LT(r.output.size(), 1000u) << r.output.substr(0, 400);
+    EXPECT_NE(r.output.find(file), std::string::npos) << r.output.substr(0, 400);
+    EXPECT_NE(r.output.find("(10485760 bytes)"), std::string::npos) << r.output.substr(0, 400);
+  };
+  const auto out = (tmp_.path() / "out.json").string();
+  // track --fuse: the camera file (the second source).
+  const auto camera_file = with_huge("huge_camera.json", camera());
+  expect_excerpt(run(track_fuse(camera_file, out)), camera_file);
+  // track: the detections.
+  const auto dets = with_huge("huge_dets.json", data() + "/detections.json");
+  expect_excerpt(
+      run("track --detections " + dets + " --frames " + data() + "/frames_meta.json --output " + out), dets);
+  // fuse: --tracks (the first source) and --with (the second).
+  const auto lidar = (tmp_.path() / "lidar.json").string();
+  ASSERT_EQ(run("track --detections " + data() + "/detections.json --frames " + data() +
+                "/frames_meta.json --config cbmot-score --output " + lidar)
+                .exit_code,
+            0);
+  const auto huge_lidar = with_huge("huge_lidar.json", lidar);
+  const std::string frames = " --frames " + data() + "/frames_meta.json --output " + out;
+  expect_excerpt(run("fuse --tracks " + huge_lidar + " --with " + camera() + frames), huge_lidar);
+  expect_excerpt(run("fuse --tracks " + lidar + " --with " + camera_file + frames), camera_file);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// A frame list whose token the camera file lacks: the frame list's token is quoted as an excerpt too.
+TEST_F(FusionCli, AMissingSampleWithAHugeTokenIsQuotedAsAnExcerpt) {
+  const std::string huge(1 << 20, 'y');
+  auto frames = nlohmann::json::parse(read_file(data() + "/frames_meta.json"));
+  auto dets = nlohmann::json::parse(read_file(data() + "/detections.json"));
+  const std::string token = frames["frames"][0]["token"];
+  frames["frames"][0]["token"] = huge;
+  dets["results"][huge] = dets["results"][token];
+  dets["results"].erase(token);
+  const auto frames_file = tmp_.write("frames.json", frames.dump()).string();
+  const auto dets_file = tmp_.write("dets.json", dets.dump()).string();
+  const auto out = (tmp_.path() / "out.json").string();
+  const auto r =
+      run("track --detections " + dets_file + " --frames " + frames_file + " --config " + kSource +
+          "/configs/cbmot-fusion.json --fuse " + camera() + " --output " + out + " --ignore-extra-samples");
+  EXPECT_EQ(r.exit_code, 3) << r.output.substr(0, 400);
+  EXPECT_LT(r.output.size(), 1000u) << r.output.substr(0, 400);
+  EXPECT_NE(r.output.find("(1048576 bytes)"), std::string::npos) << r.output.substr(0, 400);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace

@@ -31,4 +31,19 @@ inline std::string excerpt(std::string_view s, std::size_t max_bytes = 64) {
   return out;
 }
 
+// The place "sample TOKEN" of an error message (every reader names a sample this way).
+inline std::string sample_place(std::string_view token) {
+  std::string out = "sample ";
+  out += excerpt(token);
+  return out;
+}
+
+// A user string in quotes, excerpted: 'TEXT'.
+inline std::string in_quotes(std::string_view s) {
+  std::string out = "'";
+  out += excerpt(s);
+  out += '\'';
+  return out;
+}
+
 }  // namespace scoretrack
