@@ -62,12 +62,26 @@ void add_simulate_command(CLI::App& app) {
   auto* drift = cmd->add_option("--odometry-drift", ois_options->odometry_drift,
                                 "With --ois: sigma (m) per frame of the odometry's random-walk drift")
                     ->capture_default_str();
-  cmd->callback([options, difficulty, ois, ois_options, noise, drift, scenes] {
+  cmd->callback([cmd, options, difficulty, ois, ois_options, noise, drift, scenes] {
+    // No option is accepted and then ignored: a combination in which one has no effect is refused.
     if (!*ois && (noise->count() || drift->count()))
       throw ConfigError("simulate: --centroid-noise-scale and --odometry-drift need --ois");
     if (options->trainval) {
       if (*ois) throw ConfigError("simulate: --trainval and --ois are different outputs; choose one");
+      if (cmd->count("--split"))
+        throw ConfigError(
+            "simulate: --trainval writes the train and val scenes of v1.0-trainval; --split has no effect "
+            "with it");
       if (scenes->count() == 0) options->scenes = 0;  // all 850
+    }
+    if (*ois) {
+      for (const char* flag : {"--scenes", "--version", "--split", "--boxes-per-sample", "--difficulty",
+                               "--samples-per-scene", "--camera-tracks"}) {
+        if (cmd->count(flag))
+          throw ConfigError(concat("simulate: ", flag,
+                                   " has no effect with --ois (its options are --seed, "
+                                   "--centroid-noise-scale and --odometry-drift)"));
+      }
     }
     io::check_output_directory(options->out_dir, "--out");
     if (*ois) {

@@ -1,6 +1,8 @@
 // The CLI: flags reach the library and invalid ones fail with a non-zero exit status.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <string>
 
@@ -31,6 +33,25 @@ TEST(SimulateCommand, RejectsASplitOfAnotherVersionAndTooManyScenes) {
   EXPECT_NE(run("--out " + dir.string() + " --scenes 151 --split val"), 0);
   EXPECT_NE(run("--out " + dir.string() + " --scenes 2 --difficulty medium"), 0);
   EXPECT_FALSE(std::filesystem::exists(dir / "detections.json"));
+}
+
+int status_of(const std::string& args) {
+  const int rc = run(args);
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(SimulateCommand, RefusesOptionsThatWouldHaveNoEffect) {
+  const auto dir = testing::fresh_dir("cli_ignored");
+  EXPECT_EQ(status_of("--out " + dir.string() + " --trainval --scenes 2 --split bogus"), 2);
+  EXPECT_EQ(status_of("--out " + dir.string() + " --trainval --scenes 2 --split val"), 2);
+  for (const char* flag : {"--scenes 2", "--version v1.0-mini", "--split val", "--boxes-per-sample 3",
+                           "--difficulty hard", "--samples-per-scene 3", "--camera-tracks"}) {
+    EXPECT_EQ(status_of("--out " + dir.string() + " --ois " + flag), 2) << flag;
+  }
+  EXPECT_EQ(status_of("--out " + dir.string() + " --odometry-drift 0.1"), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "detections.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "ois_frames.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "v1.0-trainval"));
 }
 
 TEST(SimulateCommand, MiniSplitWorksWithTheMiniVersion) {
