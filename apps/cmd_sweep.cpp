@@ -17,7 +17,9 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/eval/eval_config.hpp"
+#include "scoretrack/fusion/fusion_config.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/directory_lock.hpp"
 #include "scoretrack/sweep/memory_budget.hpp"
 #include "scoretrack/sweep/per_class_selection.hpp"
 #include "scoretrack/sweep/results_files.hpp"
@@ -125,10 +127,21 @@ void run_sweep(const SweepArgs& a) {
   io::check_output_directory(a.out, "--out");
   tracking::TrackerConfig base;
   if (!a.config.empty()) base = tracking::load_config(a.config);  // a preset name or a file
+  // As `track --fuse`: camera tracklets with a config without a fusion stage fuse with main.py's defaults.
+  if (!a.fuse.empty() && !base.fusion) base.fusion = fusion::FusionConfig{};
   std::vector<sweep::GridAxis> axes;
   if (!a.grid_file.empty()) axes = sweep::load_grid_file(a.grid_file);
   for (const auto& g : a.grids) axes.push_back(sweep::parse_axis(g));
+  const bool fusion_axis = std::any_of(axes.begin(), axes.end(), [](const sweep::GridAxis& x) {
+    return x.name == "fusion" || x.name.starts_with("fusion.");
+  });
   const auto grid = sweep::make_grid(base, std::move(axes), a.max_configs);
+  if ((base.fusion || fusion_axis) && a.fuse.empty()) {
+    throw ConfigError(
+        "sweep: the configs have a \"fusion\" stage: give the camera tracklets with --fuse CAMERA.json");
+  }
+  if (a.per_class && (base.fusion || fusion_axis))
+    throw ConfigError("sweep --per-class does not support configs with a fusion stage");
   const auto shard = sweep::parse_shard(a.shard);
   if (a.per_class && shard.count > 1) {
     throw ConfigError("--per-class needs the whole grid; run the shards without it");
@@ -138,7 +151,11 @@ void run_sweep(const SweepArgs& a) {
   if (!a.mem.empty()) sweep::parse_memory_size(a.mem);  // a malformed --mem fails before any work
   if (!std::filesystem::is_regular_file(a.detections))
     throw InputError(a.detections, "", "detection file does not exist");
+  if (!a.fuse.empty() && !std::filesystem::is_regular_file(a.fuse))
+    throw InputError(a.fuse, "", "camera tracklet file (--fuse) does not exist");
   const std::filesystem::path out = a.out;
+  // One sweep at a time per folder: a second one would interleave its rows with ours.
+  const io::DirectoryLock lock(out, "--out");
   auto plan = sweep::plan_sweep(grid, shard, sweep::read_results(out), extra_metrics);
   const std::size_t shard_size = plan.todo.size() + plan.done.size();
   if (!plan.foreign.empty()) {
@@ -268,6 +285,7 @@ void run_merge(const MergeArgs& a) {
   const auto metric = metric_or_throw(a.metric);
   if (a.dirs.empty()) throw ConfigError("sweep merge needs at least one DIR");
   if (a.out.empty()) throw ConfigError("sweep merge needs --out DIR");
+  io::check_output_directory(a.out, "--out");
   std::vector<sweep::SweepRow> rows;
   for (const auto& d : a.dirs) {
     if (!std::filesystem::exists(std::filesystem::path(d) / sweep::kResultsJsonl)) {
@@ -279,6 +297,7 @@ void run_merge(const MergeArgs& a) {
   }
   const std::size_t read = rows.size();
   rows = sweep::merge_rows(std::move(rows));
+  const io::DirectoryLock lock(a.out, "sweep merge --out");
   sweep::write_results(a.out, rows);
   spdlog::info("sweep merge: {} rows ({} duplicates dropped) -> {}", rows.size(), read - rows.size(), a.out);
   warn_rows_without_extra(rows, metric, "sweep merge");

@@ -1,10 +1,13 @@
 // The sweep over a small simulated dataset: in-memory runs, the CLI's files, resume, shards, best.json.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "scoretrack/eval/tracking_results.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/directory_lock.hpp"
 #include "scoretrack/sweep/per_class_selection.hpp"
 #include "scoretrack/sweep/results_files.hpp"
 #include "scoretrack/sweep/sweep_inputs.hpp"
@@ -343,6 +346,109 @@ TEST(SweepCommand, KalmanAndFusionKeysAreSweepable) {
   EXPECT_EQ(rows[0].config["fusion"]["decay2"], 0.1) << rows[0].config.dump();
   EXPECT_EQ(rows[1].config["fusion"]["decay2"], 0.6);
   EXPECT_NE(rows[0].metric(eval::Metric::amota), rows[1].metric(eval::Metric::amota));  // the key is used
+}
+
+TEST(SweepCommand, FuseWithAConfigWithoutAFusionStageFusesAsTrackDoes) {
+  const std::string samples = std::string(SCORETRACK_SOURCE_DIR) + "/data_samples";
+  const std::string flags = "sweep --detections " + samples + "/detections.json --dataroot " + samples +
+                            " --split val --grid decay=0.1 --out ";
+  const auto plain = fresh_dir("cli_fuse_plain"), fused = fresh_dir("cli_fuse_default");
+  auto r = run_cli(flags + plain.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_cli(flags + fused.string() + " --fuse " + samples + "/camera_tracks.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto p = read_results(plain), f = read_results(fused);
+  ASSERT_EQ(p.size(), 1u);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_FALSE(p[0].config.contains("fusion")) << p[0].config.dump();
+  ASSERT_TRUE(f[0].config.contains("fusion")) << f[0].config.dump();
+  EXPECT_NE(p[0].metric(eval::Metric::amota), f[0].metric(eval::Metric::amota));  // the camera is used
+
+  // The same tracklets through `track --fuse` and `eval` give the sweep's row.
+  const auto out = fused / "track.json";
+  r = run_cli("track --detections " + samples + "/detections.json --frames " + samples +
+              "/frames_meta.json --decay 0.1 --fuse " + samples + "/camera_tracks.json --output " +
+              out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_cli("eval --results " + out.string() + " --dataroot " + samples +
+              " --version v1.0-trainval --split val --no-cache --output-dir " + (fused / "eval").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(read_bytes(fused / "eval" / "metrics_summary.json"));
+  EXPECT_NEAR(summary["amota"].get<double>(), f[0].metric(eval::Metric::amota), 1e-12);
+}
+
+TEST(SweepCommand, FusionWithoutCameraTrackletsOrWithPerClassIsRefusedBeforeLoading) {
+  const std::string samples = std::string(SCORETRACK_SOURCE_DIR) + "/data_samples";
+  const std::string base =
+      "sweep --detections " + samples + "/detections.json --dataroot " + samples + " --split val ";
+  const auto dir = fresh_dir("cli_fusion_refused");
+  const std::pair<std::string, std::string> cases[] = {
+      {"--grid fusion.decay2=0.1,0.6", "--fuse CAMERA.json"},
+      {"--config cbmot-fusion --grid decay=0.1", "--fuse CAMERA.json"},
+      {"--config cbmot-fusion --grid decay=0.1 --fuse " + samples + "/camera_tracks.json --per-class",
+       "--per-class"},
+      {"--grid decay=0.1 --fuse " + samples + "/camera_tracks.json --per-class", "--per-class"},
+  };
+  int i = 0;
+  for (const auto& [flags, message] : cases) {
+    const auto out = dir / std::to_string(i++);
+    const auto r = run_cli(base + flags + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << flags << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("loaded"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out / kResultsJsonl)) << flags;
+  }
+  const auto r = run_cli(base + "--grid decay=0.1 --fuse " + (dir / "missing.json").string() + " --out " +
+                         (dir / "m").string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("missing.json"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("loaded"), std::string::npos) << r.output;
+}
+
+TEST(SweepCommand, AFolderInUseByAnotherSweepIsRefused) {
+  const auto dir = fresh_dir("cli_locked");
+  const auto out = dir / "out";
+  {
+    const io::DirectoryLock held(out, "--out");  // another sweep, as far as the command can tell
+    const auto r = run_cli("sweep " + data_flags() + " --grid decay=0.1,0.2 --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("in use by another run"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("loaded"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out / kResultsJsonl));
+  }
+  // Released (as when its holder exits, even killed): the folder is free, and no lock file stays behind.
+  const auto r = run_cli("sweep " + data_flags() + " --grid decay=0.1,0.2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_results(out).size(), 2u);
+  EXPECT_FALSE(std::filesystem::exists(out / io::DirectoryLock::kFileName));
+}
+
+// Two sweeps started at once on one folder: one runs, the other is refused or (if the first was done
+// before it started) finds every row done. Either way the files are one sweep's rows, each once.
+TEST(SweepCommand, TwoSweepsStartedAtOnceOnOneFolderNeverInterleave) {
+  const auto dir = fresh_dir("cli_two_at_once");
+  const auto out = dir / "out";
+  const std::string cmd = std::string(SCORETRACK_BINARY) + " -q sweep " + data_flags() +
+                          " --grid decay=0.05,0.1,0.15,0.2 --jobs 1 --out " + out.string();
+  scoretrack::testing::run_shell("(" + cmd + " > " + (dir / "1.log").string() + " 2>&1; echo $? > " +
+                                 (dir / "1.rc").string() + ") & (" + cmd + " > " + (dir / "2.log").string() +
+                                 " 2>&1; echo $? > " + (dir / "2.rc").string() + ") & wait");
+  const int rc1 = std::stoi(read_bytes(dir / "1.rc")), rc2 = std::stoi(read_bytes(dir / "2.rc"));
+  EXPECT_TRUE(rc1 == 0 || rc2 == 0) << read_bytes(dir / "1.log") << read_bytes(dir / "2.log");
+  for (const auto& [rc, log] : {std::pair{rc1, dir / "1.log"}, std::pair{rc2, dir / "2.log"}}) {
+    if (rc != 0) {
+      EXPECT_EQ(rc, 2);
+      EXPECT_NE(read_bytes(log).find("in use by another run"), std::string::npos) << read_bytes(log);
+    }
+  }
+  const auto rows = read_results(out);
+  ASSERT_EQ(rows.size(), 4u);
+  std::set<std::uint64_t> indices;
+  for (const auto& row : rows) indices.insert(row.index);
+  EXPECT_EQ(indices.size(), 4u);
+  const std::string csv = read_bytes(out / kResultsCsv);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // the header and one line per row
 }
 
 }  // namespace

@@ -1,0 +1,50 @@
+#include "scoretrack/io/directory_lock.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "scoretrack/core/error.hpp"
+#include "test_files.hpp"
+
+namespace scoretrack::io {
+namespace {
+
+using scoretrack::testing::TempDir;
+
+TEST(DirectoryLock, ASecondLockOnTheFolderIsRefusedWhileTheFirstLives) {
+  TempDir dir;
+  const auto folder = dir.path() / "out";
+  {
+    const DirectoryLock first(folder, "--out");
+    EXPECT_TRUE(std::filesystem::exists(folder / DirectoryLock::kFileName));
+    try {
+      const DirectoryLock second(folder, "--out");
+      ADD_FAILURE() << "the folder was locked twice";
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("--out " + folder.string()), std::string::npos) << what;
+      EXPECT_NE(what.find("in use by another run"), std::string::npos) << what;
+    }
+  }
+  // Released: the lock file is gone, and so is the folder the lock created (it stayed empty).
+  EXPECT_FALSE(std::filesystem::exists(folder));
+  const DirectoryLock again(folder, "--out");
+  EXPECT_TRUE(std::filesystem::exists(folder / DirectoryLock::kFileName));
+}
+
+TEST(DirectoryLock, AFolderThatExistedOrGotFilesStays) {
+  TempDir dir;
+  { const DirectoryLock lock(dir.path(), "--out"); }
+  EXPECT_TRUE(std::filesystem::is_directory(dir.path()));
+  const auto folder = dir.path() / "new";
+  {
+    const DirectoryLock lock(folder, "--out");
+    dir.write("new/results.jsonl", "{}\n");
+  }
+  EXPECT_TRUE(std::filesystem::exists(folder / "results.jsonl"));
+  EXPECT_FALSE(std::filesystem::exists(folder / DirectoryLock::kFileName));
+}
+
+}  // namespace
+}  // namespace scoretrack::io
