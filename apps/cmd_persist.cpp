@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
@@ -59,7 +61,15 @@ void run_persist(const PersistOptions& o) {
   if (!o.log.empty() && o.output.empty()) throw ConfigError("persist: --log needs --output");
 
   persist::ConsistencyOptions eval_options;
-  if (!o.bins.empty()) eval_options.bin_edges = parse_bins(o.bins);
+  if (!o.bins.empty()) {
+    if (o.eval.empty()) throw ConfigError("persist: --bins needs --eval");
+    eval_options.bin_edges = parse_bins(o.bins);
+  }
+  persist::validate(eval_options);
+  // Every output path is checked before any work.
+  for (const auto& [path, flag] :
+       {std::pair{&o.output, "--output"}, {&o.log, "--log"}, {&o.eval_json, "--eval-json"}})
+    if (!path->empty()) io::check_output_file(*path, flag);
 
   const auto sequences = persist::read_ois_input(o.input);
   std::size_t frames = 0, detections = 0;
@@ -73,24 +83,35 @@ void run_persist(const PersistOptions& o) {
   std::vector<persist::GroundTruthSequence> truth;
   if (!o.eval.empty()) truth = persist::read_ois_ground_truth(o.eval);
 
+  // Every document is built before the first is written: a failure leaves none of them.
+  std::string map_json, log_json, report_table, report_json;
+  std::size_t objects = 0;
   if (!o.output.empty()) {
     const auto results = persist::build_object_maps(sequences, config);
-    std::size_t objects = 0;
     for (const auto& r : results) objects += r.objects.size();
-    // Both documents are built first so that an error cannot leave one written without the other.
-    const std::string map_json = persist::object_map_json(results, config);
-    const std::string log_json = o.log.empty() ? std::string() : persist::association_log_json(results);
-    io::write_file_atomically(o.output, map_json);
-    if (!o.log.empty()) io::write_file_atomically(o.log, log_json);
-    spdlog::info("wrote {} objects to {}", objects, o.output);
+    map_json = persist::object_map_json(results, config);
+    if (!o.log.empty()) log_json = persist::association_log_json(results);
   }
   if (!o.eval.empty()) {
     const auto report = persist::evaluate_label_consistency(sequences, truth, config, eval_options, o.eval);
+    report_table = persist::format_consistency_table(report);
+    if (!o.eval_json.empty()) report_json = persist::consistency_report_json(report);
+  }
+  std::vector<io::AtomicFile> files;
+  const auto prepare = [&](const std::string& path, const std::string& bytes) {
+    if (path.empty()) return;
+    files.emplace_back(path);
+    files.back().write(bytes);
+  };
+  prepare(o.output, map_json);
+  prepare(o.log, log_json);
+  prepare(o.eval_json, report_json);
+  for (auto& f : files) f.commit();
+  if (!o.output.empty()) spdlog::info("wrote {} objects to {}", objects, o.output);
+  if (!o.eval.empty()) {
     std::printf(
         "label consistency (share of in-view object-frames in which the map holds the true label)\n%s",
-        persist::format_consistency_table(report).c_str());
-    if (!o.eval_json.empty())
-      io::write_file_atomically(o.eval_json, persist::consistency_report_json(report));
+        report_table.c_str());
   }
 }
 

@@ -130,7 +130,7 @@ std::vector<GroundTruthSequence> parse_ois_ground_truth(const std::string& text,
     const FieldReader at = top.at("sequence " + std::to_string(s));
     const std::string name = at.string(at.field(sequences[s], "name"), "name");
     if (!names.insert(name).second) at.fail("duplicate sequence name '" + excerpt(name) + "'");
-    out.push_back(read_truth_sequence(sequences[s], name, top.at("sequence '" + name + "'")));
+    out.push_back(read_truth_sequence(sequences[s], name, top.at("sequence " + in_quotes(name))));
   }
   return out;
 }
@@ -143,15 +143,20 @@ std::vector<GroundTruthSequence> read_ois_ground_truth(const std::filesystem::pa
   return parse_ois_ground_truth(text.str(), path.string());
 }
 
-ConsistencyReport evaluate_label_consistency(const std::vector<OisSequence>& input,
-                                             const std::vector<GroundTruthSequence>& truth,
-                                             const OisConfig& config, const ConsistencyOptions& options,
-                                             const std::string& truth_file) {
+void validate(const ConsistencyOptions& options) {
   const auto& edges = options.bin_edges;
   if (edges.size() < 2) throw ConfigError("distance bins: need at least two edges");
   for (std::size_t i = 0; i + 1 < edges.size(); ++i)
     if (!(edges[i] < edges[i + 1]) || !std::isfinite(edges[i + 1]) || !std::isfinite(edges[i]))
       throw ConfigError("distance bins: edges must be finite and increasing");
+}
+
+ConsistencyReport evaluate_label_consistency(const std::vector<OisSequence>& input,
+                                             const std::vector<GroundTruthSequence>& truth,
+                                             const OisConfig& config, const ConsistencyOptions& options,
+                                             const std::string& truth_file) {
+  validate(options);
+  const auto& edges = options.bin_edges;
 
   ConsistencyReport report;
   report.bin_edges = edges;
@@ -184,7 +189,7 @@ ConsistencyReport evaluate_label_consistency(const std::vector<OisSequence>& inp
     for (std::size_t f = 0; f < seq.frames.size(); ++f) {
       const GroundTruthFrame& gf = gt->frames[f];
       if (gf.detection_of.size() != seq.frames[f].detections.size())
-        throw InputError(truth_file, "sequence '" + seq.name + "' frame " + std::to_string(f),
+        throw InputError(truth_file, "sequence " + in_quotes(seq.name) + " frame " + std::to_string(f),
                          std::to_string(gf.detection_of.size()) + " detection links, the input frame has " +
                              std::to_string(seq.frames[f].detections.size()) + " detections");
       const FrameAssociations log = map.integrate(seq.frames[f], f);

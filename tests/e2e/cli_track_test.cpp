@@ -208,4 +208,30 @@ TEST(TrackCommand, OutputClassesThatAreNotTrackedAreReported) {
       << r.output;
 }
 
+// Two runs writing one output at once: the file is one whole run's output, never a mix of both. The
+// data_samples detections make outputs of a few MB, written in many blocks.
+TEST(TrackConcurrentWriters, TheOutputIsOneWholeRunsNeverAMix) {
+  TempDir dir;
+  const std::string samples = std::string(SCORETRACK_SOURCE_DIR) + "/data_samples";
+  const auto cmd = [&](const std::string& config, const std::filesystem::path& out) {
+    return std::string(SCORETRACK_BINARY) + " -q track --detections " + samples +
+           "/detections.json --frames " + samples + "/frames_meta.json --config " + config + " --output " +
+           out.string();
+  };
+  const auto a = dir.path() / "a.json", b = dir.path() / "b.json", both = dir.path() / "both.json";
+  ASSERT_EQ(scoretrack::testing::run_shell(cmd("cbmot-score", a)).exit_code, 0);
+  ASSERT_EQ(scoretrack::testing::run_shell(cmd("centerpoint", b)).exit_code, 0);
+  const std::string out_a = read_file(a), out_b = read_file(b);
+  ASSERT_NE(out_a, out_b);
+  for (int round = 0; round < 3; ++round) {
+    const auto r = scoretrack::testing::run_shell("(" + cmd("cbmot-score", both) + " & " +
+                                                  cmd("centerpoint", both) + " & wait)");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string out = read_file(both);
+    EXPECT_TRUE(out == out_a || out == out_b) << "round " << round << ": a mix of " << out.size() << " bytes";
+    for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+      EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+}
+
 }  // namespace

@@ -158,5 +158,27 @@ TEST_F(PersistCli, BadGroundTruthLeavesNoOutput) {
   EXPECT_FALSE(fs::exists(dir_ / "map.json"));
 }
 
+TEST_F(PersistCli, EveryParameterAndOutputPathIsCheckedBeforeTheMapIsWritten) {
+  const std::string base = "persist --input " + p("ois_frames.json") + " --output " + p("map.json") + " ";
+  const std::string eval = "--eval " + p("ois_ground_truth.json") + " ";
+  const std::pair<std::string, std::string> cases[] = {
+      {eval + "--bins 1,x", "--bins"},
+      {eval + "--bins 2,1", "increasing"},
+      {eval + "--bins 1", "two edges"},
+      {"--bins 1,2", "--bins needs --eval"},
+      {"--log " + p("missing/log.json"), "--log"},
+      {"--log " + dir_.string(), "is a directory"},
+      {eval + "--eval-json " + p("missing/eval.json"), "--eval-json"},
+  };
+  for (const auto& [flags, message] : cases) {
+    EXPECT_EQ(run(base + flags, dir_), 2) << flags;
+    const std::string err = slurp(dir_ / "stderr.txt");
+    EXPECT_NE(err.find(message), std::string::npos) << flags << ": " << err;
+    EXPECT_FALSE(fs::exists(dir_ / "map.json")) << flags;
+  }
+  EXPECT_EQ(run("persist --input " + p("ois_frames.json") + " --output " + p("missing/map.json"), dir_), 2);
+  EXPECT_NE(slurp(dir_ / "stderr.txt").find("--output"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace scoretrack::persist

@@ -44,6 +44,9 @@ struct ConsistencyOptions {
   std::vector<double> bin_edges{0.3, 0.6, 1.0, 1.5, 2.0, 2.5, 3.0001};  // m, increasing
 };
 
+// Throws ConfigError unless the bin edges are at least two, finite and increasing.
+void validate(const ConsistencyOptions& options);
+
 struct ConsistencyCounts {
   std::size_t frames = 0;       // (object, frame) pairs in view
   std::size_t detected = 0;     // the object had been detected at least once
