@@ -113,10 +113,14 @@ TEST(JsonStringEscapes, KeysDecodeAsNlohmannDecodesThemOnRandomSpellings) {
     const int samples = 1 + static_cast<int>(rng() % 20);
     std::string results = "{";
     for (int i = 0; i < samples; ++i) {
-      std::string key = "k" + std::to_string(i) + "-";  // distinct after decoding
+      std::string key = "k";  // k<i>-...: distinct after decoding
+      key += std::to_string(i);
+      key += '-';
       const int len = static_cast<int>(rng() % 12);
       for (int c = 0; c < len; ++c) key += spell(random_code_point(rng), rng);
-      results += (i ? ", " : "") + ("\"" + key + "\"") + ": []";
+      results += i ? ", \"" : "\"";
+      results += key;
+      results += "\": []";
     }
     results += "}";
     std::string meta_key;
