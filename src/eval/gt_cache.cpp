@@ -1,12 +1,14 @@
 #include "scoretrack/eval/gt_cache.hpp"
 
+#include <fcntl.h>
 #include <spdlog/spdlog.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <system_error>
 #include <type_traits>
 
@@ -83,6 +85,46 @@ class Reader {
   std::string_view in_;
   std::size_t pos_ = 0;
 };
+
+// The whole entry file; nullopt with `why` empty when there is none, or with the reason when there is one
+// that cannot be read (a folder, a FIFO, no permission, an I/O error): every such entry is only a miss.
+// Entries are replaced by rename, never written in place: an open descriptor reads one whole version.
+std::optional<std::string> read_entry(const std::filesystem::path& path, std::string& why) {
+  why.clear();
+  // O_NONBLOCK: a FIFO under the entry's name must not block the evaluation.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) {
+    if (errno != ENOENT) why = concat("unreadable (", std::strerror(errno), ")");
+    return std::nullopt;
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    why = concat("unreadable (", std::strerror(errno), ")");
+    return std::nullopt;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    why = S_ISDIR(st.st_mode) ? "unreadable (a directory)" : "unreadable (not a regular file)";
+    return std::nullopt;
+  }
+  std::string bytes(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      why = concat("unreadable (", std::strerror(errno), ")");
+      return std::nullopt;
+    }
+    if (n == 0) break;  // shorter than its size said: the checksum rejects it
+    done += static_cast<std::size_t>(n);
+  }
+  bytes.resize(done);
+  return bytes;
+}
 
 }  // namespace
 
@@ -218,18 +260,17 @@ GroundTruth load_ground_truth_cached(const GtLoadRequest& req, const GtCacheOpti
   // tables since changed are removed when a new one is written.
   const std::string scope = "gt-" + hex(fnv1a(key.substr(0, key.find("\ntable ")))) + "-";
   out.entry = dir / (scope + hex(fnv1a(key)) + ".bin");
-  {
-    std::ifstream in(out.entry, std::ios::binary);
-    if (in) {
-      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      if (auto gt = deserialize_ground_truth(bytes, key)) {
-        out.hit = true;
-        spdlog::debug("ground truth from cache {}", out.entry.string());
-        return std::move(*gt);
-      }
-      spdlog::warn("ground-truth cache entry {} is stale or damaged; reading the tables", out.entry.string());
+  std::string why;
+  if (auto bytes = read_entry(out.entry, why)) {
+    if (auto gt = deserialize_ground_truth(*bytes, key)) {
+      out.hit = true;
+      spdlog::debug("ground truth from cache {}", out.entry.string());
+      return std::move(*gt);
     }
+    why = "stale or damaged";
   }
+  if (!why.empty())
+    spdlog::warn("ground-truth cache entry {} is {}; reading the tables", out.entry.string(), why);
   GroundTruth gt = load_ground_truth(req);
   try {
     std::filesystem::create_directories(dir);
@@ -237,9 +278,14 @@ GroundTruth load_ground_truth_cached(const GtLoadRequest& req, const GtCacheOpti
     out.written = true;
     for (const auto& e : std::filesystem::directory_iterator(dir)) {
       const std::string name = e.path().filename().string();
+      std::error_code ec;
       if (name.starts_with(scope) && name.ends_with(".bin") && e.path() != out.entry) {
-        std::error_code ec;
         std::filesystem::remove(e.path(), ec);
+      } else if (name.starts_with("." + scope) && name.find(".bin.tmp-") != std::string::npos) {
+        // The named temporary file of a writer killed on a filesystem without O_TMPFILE; a day old, it
+        // belongs to no live writer.
+        const auto age = std::filesystem::file_time_type::clock::now() - e.last_write_time(ec);
+        if (!ec && age > std::chrono::hours(24)) std::filesystem::remove(e.path(), ec);
       }
     }
   } catch (const std::exception& e) {

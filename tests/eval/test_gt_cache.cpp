@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "fake_nuscenes.hpp"
 
@@ -180,6 +183,133 @@ TEST_F(GtCacheCli, TwoProcessesWritingTheSameEntryAtOnceLeaveAValidEntry) {
   EXPECT_EQ(entries(), 1u);
   EXPECT_NE(eval("c", "--cache-dir " + cache().string()).find("read from the cache"), std::string::npos);
   EXPECT_EQ(metrics(dir.path() / "c" / "metrics_summary.json"), metrics(a / "metrics_summary.json"));
+}
+
+// The one entry file of the cache.
+std::filesystem::path only_entry(const std::filesystem::path& cache) {
+  std::vector<std::filesystem::path> found;
+  for (const auto& e : std::filesystem::directory_iterator(cache))
+    if (e.path().extension() == ".bin") found.push_back(e.path());
+  EXPECT_EQ(found.size(), 1u);
+  return found.empty() ? cache / "none.bin" : found.front();
+}
+
+TEST_F(GtCacheCli, AnEntryThatCannotBeReadFallsBackToTheTablesWithAWarningNamingIt) {
+  const std::string flag = "--cache-dir " + cache().string();
+  eval("first", flag);
+  const auto entry = only_entry(cache());
+  const auto reference = metrics(dir.path() / "first" / "metrics_summary.json");
+  const auto check = [&](const std::string& name, const std::string& reason) {
+    const std::string log = eval(name, flag);
+    EXPECT_NE(log.find(entry.string()), std::string::npos) << name << ": " << log;
+    EXPECT_NE(log.find(reason), std::string::npos) << name << ": " << log;
+    EXPECT_NE(log.find("reading the tables"), std::string::npos) << name << ": " << log;
+    EXPECT_EQ(metrics(dir.path() / name / "metrics_summary.json"), reference) << name;
+  };
+  // A directory under the entry's name (it cannot be replaced either: one warning for each).
+  std::filesystem::remove(entry);
+  std::filesystem::create_directories(entry / "inside");
+  check("directory", "a directory");
+  std::filesystem::remove_all(entry);
+  // A FIFO: opening it must neither block nor fail the evaluation.
+  ASSERT_EQ(sh("mkfifo " + entry.string()), 0);
+  check("fifo", "not a regular file");
+  std::filesystem::remove(entry);
+  // A symlink loop: open() fails with ELOOP.
+  std::filesystem::create_symlink(entry, entry);
+  check("loop", "unreadable");
+  std::filesystem::remove(entry);
+  // No permission (root reads it anyway).
+  if (::geteuid() != 0) {
+    eval("rewrite", flag);
+    std::filesystem::permissions(entry, std::filesystem::perms::none);
+    check("no_permission", "Permission denied");
+  }
+}
+
+// A Slurm array or `parallel -j 8` on one cache folder: first runs at once, some killed at arbitrary
+// points. Whatever the interleaving, every finished evaluation has the metrics of the tables, and the
+// cache holds one valid entry or none.
+TEST_F(GtCacheCli, EightConcurrentEvalsWithKillsNeverGiveWrongMetrics) {
+  eval("reference", "--no-cache");
+  const auto reference = metrics(dir.path() / "reference" / "metrics_summary.json");
+  ASSERT_GT(reference.size(), 1000u);
+  const std::string cmd = bin() + " -q eval --results " + tracks().string() + " --dataroot " +
+                          (dir.path() / "db").string() + " --split val --cache-dir " + cache().string() +
+                          " --output-dir " + (dir.path() / "run").string();
+  for (int round = 0; round < 2; ++round) {  // a cold cache, then a warm one
+    std::string script;
+    for (int i = 0; i < 8; ++i)
+      script += cmd + std::to_string(i) + " >/dev/null 2>&1 & p" + std::to_string(i) + "=$!; ";
+    // Kills at several points of the runs (which point each one hits does not matter to the checks).
+    script += "kill -9 $p1; sleep 0.05; kill -9 $p3; sleep 0.1; kill -9 $p5; sleep 0.2; kill -9 $p7; ";
+    for (int i = 0; i < 8; ++i)
+      script += "wait $p" + std::to_string(i) + "; echo $? > " +
+                (dir.path() / ("rc" + std::to_string(i))).string() + "; ";
+    sh("sh -c '" + script + "' 2>/dev/null");
+    for (int i = 0; i < 8; ++i) {
+      const auto out = dir.path() / ("run" + std::to_string(i));
+      const int rc = std::stoi(slurp(dir.path() / ("rc" + std::to_string(i))));
+      if (i % 2 == 0) {
+        EXPECT_EQ(rc, 0) << "round " << round << " run " << i;
+      }
+      if (rc == 0) {
+        EXPECT_EQ(metrics(out / "metrics_summary.json"), reference) << "round " << round << " run " << i;
+      } else {
+        EXPECT_EQ(rc, 137) << "round " << round << " run " << i;  // SIGKILL
+        // A killed run leaves its outputs whole or not at all.
+        if (std::filesystem::exists(out / "metrics_summary.json")) {
+          EXPECT_EQ(metrics(out / "metrics_summary.json"), reference) << "round " << round << " run " << i;
+        }
+      }
+      std::filesystem::remove_all(out);
+    }
+    std::size_t bins = 0;
+    for (const auto& e : std::filesystem::directory_iterator(cache())) {
+      const std::string name = e.path().filename().string();
+      if (name.starts_with(".")) continue;  // a killed writer's named temporary file, where there is one
+      EXPECT_EQ(e.path().extension(), ".bin") << "left behind: " << e.path();
+      bins += 1;
+    }
+    EXPECT_LE(bins, 1u);
+  }
+  // Whatever the runs left, the next evaluation has the reference metrics.
+  eval("after", "--cache-dir " + cache().string());
+  EXPECT_EQ(metrics(dir.path() / "after" / "metrics_summary.json"), reference);
+}
+
+// Readers while the entry is replaced again and again (by rename, as writers do) with a damaged and a
+// good version: a reader sees one whole version, uses the good one and falls back on the damaged one.
+TEST_F(GtCacheCli, ReadersRacingReplacementsOfTheEntryGetTheMetricsOfTheTables) {
+  const std::string flag = "--cache-dir " + cache().string();
+  eval("reference", flag);
+  const auto reference = metrics(dir.path() / "reference" / "metrics_summary.json");
+  const auto entry = only_entry(cache());
+  std::string damaged = slurp(entry);
+  damaged[damaged.size() / 2] = static_cast<char>(damaged[damaged.size() / 2] ^ 0x5A);
+  std::ofstream(dir.path() / "damaged.bin", std::ios::binary) << damaged;
+  std::filesystem::copy_file(entry, dir.path() / "good.bin");
+  const std::string cmd = bin() + " -q eval --results " + tracks().string() + " --dataroot " +
+                          (dir.path() / "db").string() + " --split val " + flag + " --output-dir " +
+                          (dir.path() / "race").string();
+  const std::string tmp = (cache() / ".swap").string();
+  std::string script = "( for k in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20; do cp " +
+                       (dir.path() / "damaged.bin").string() + " " + tmp + "; mv " + tmp + " " +
+                       entry.string() + "; cp " + (dir.path() / "good.bin").string() + " " + tmp + "; mv " +
+                       tmp + " " + entry.string() + "; done ) & w=$!; ";
+  for (int i = 0; i < 8; ++i)
+    script += cmd + std::to_string(i) + " >/dev/null 2>&1 & p" + std::to_string(i) + "=$!; ";
+  for (int i = 0; i < 8; ++i)
+    script += "wait $p" + std::to_string(i) + " || echo " + std::to_string(i) + "; ";
+  script += "wait $w";
+  const std::string failed_runs = [&] {
+    const auto listing = dir.path() / "failed.txt";
+    sh("sh -c '" + script + "' > " + listing.string() + " 2>/dev/null");
+    return slurp(listing);
+  }();
+  EXPECT_EQ(failed_runs, "");
+  for (int i = 0; i < 8; ++i)
+    EXPECT_EQ(metrics(dir.path() / ("race" + std::to_string(i)) / "metrics_summary.json"), reference) << i;
 }
 
 }  // namespace
