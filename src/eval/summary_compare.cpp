@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/eval/eval_config.hpp"
 #include "scoretrack/eval/extra_metrics_output.hpp"
 
@@ -166,7 +167,17 @@ std::string xml_escape(const std::string& s) {
 
 }  // namespace
 
-SummaryFigures read_summary_figures(const std::filesystem::path& summary) {
+std::filesystem::path summary_file(const std::filesystem::path& given) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(given, ec)) return given;
+  const auto inside = given / "metrics_summary.json";
+  if (!std::filesystem::exists(inside, ec))
+    bad(given, "", "a folder without metrics_summary.json (not an eval --output-dir)");
+  return inside;
+}
+
+SummaryFigures read_summary_figures(const std::filesystem::path& given) {
+  const std::filesystem::path summary = summary_file(given);
   SummaryFigures f;
   const nlohmann::json j = read_json(summary);
   if (!j.is_object()) bad(summary, "", "expected a metrics_summary.json object");
@@ -204,11 +215,11 @@ std::vector<Tolerance> parse_tolerances(const std::string& text) {
     if (item.empty()) continue;
     const auto eq = item.find('=');
     if (eq == std::string::npos)
-      throw ConfigError("--tolerance: expected METRIC=VALUE[%], got '" + item + "'");
+      throw ConfigError("--tolerance: expected METRIC=VALUE[%], got " + in_quotes(item));
     Tolerance t;
     t.metric = item.substr(0, eq);
     std::string value = item.substr(eq + 1);
-    if (!is_metric(t.metric)) throw ConfigError("--tolerance: unknown metric '" + t.metric + "'");
+    if (!is_metric(t.metric)) throw ConfigError("--tolerance: unknown metric " + in_quotes(t.metric));
     if (!value.empty() && value.back() == '%') {
       t.relative = true;
       value.pop_back();
@@ -220,7 +231,7 @@ std::vector<Tolerance> parse_tolerances(const std::string& text) {
       used = std::string::npos;
     }
     if (used != value.size() || !(t.value >= 0) || !std::isfinite(t.value))
-      throw ConfigError("--tolerance: '" + item + "' needs a non-negative number");
+      throw ConfigError("--tolerance: " + in_quotes(item) + " needs a non-negative number");
     out.push_back(t);
   }
   if (out.empty()) throw ConfigError("--tolerance: no metric given");
@@ -228,7 +239,7 @@ std::vector<Tolerance> parse_tolerances(const std::string& text) {
 }
 
 std::vector<Check> check_tolerances(const SummaryFigures& fresh, const SummaryFigures& baseline,
-                                    const std::vector<Tolerance>& tolerances) {
+                                    const std::vector<Tolerance>& tolerances, bool allow_nan) {
   std::vector<Check> out;
   for (const Tolerance& t : tolerances) {
     const auto fi = fresh.overall.find(t.metric), bi = baseline.overall.find(t.metric);
@@ -243,12 +254,12 @@ std::vector<Check> check_tolerances(const SummaryFigures& fresh, const SummaryFi
     c.allowed = t.relative ? std::fabs(c.baseline) * t.value / 100 : t.value;
     const int dir = metric_direction(t.metric);
     char buf[256];
-    if (std::isnan(c.baseline)) {
-      c.passed = true;
-      std::snprintf(buf, sizeof buf, "%s: baseline has no value", t.metric.c_str());
-    } else if (std::isnan(c.new_value)) {
-      c.passed = false;
-      std::snprintf(buf, sizeof buf, "%s: no value (baseline %s)", t.metric.c_str(), fmt(c.baseline).c_str());
+    if (std::isnan(c.baseline) || std::isnan(c.new_value)) {
+      // A NaN baseline would disable the check: it fails like a NaN in the new run, unless allowed.
+      c.passed = allow_nan;
+      std::snprintf(buf, sizeof buf, "%s: %s against baseline %s (NaN %s)", t.metric.c_str(),
+                    fmt(c.new_value).c_str(), fmt(c.baseline).c_str(),
+                    allow_nan ? "allowed by --allow-nan" : "fails the check; --allow-nan accepts it");
     } else {
       // dir 0 (gt): any change beyond the slack fails.
       const double worse_by =

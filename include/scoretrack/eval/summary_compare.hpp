@@ -17,8 +17,13 @@ struct SummaryFigures {
   std::map<std::string, std::map<std::string, double>> per_scene;  // scene -> metric -> value (means)
 };
 
-// Reads metrics_summary.json, and metrics_per_scene.json beside it if it exists. Throws ConfigError
-// naming the file and the place (compare reports every bad input with exit status 2).
+// The metrics_summary.json that `given` names: the file itself, or the one inside an eval output folder.
+// Throws ConfigError for a folder without one.
+std::filesystem::path summary_file(const std::filesystem::path& given);
+
+// Reads metrics_summary.json (or the one in the eval output folder `summary`), and metrics_per_scene.json
+// beside it if it exists. Throws ConfigError naming the file and the place (compare reports every bad
+// input with exit status 2).
 SummaryFigures read_summary_figures(const std::filesystem::path& summary);
 
 // +1 when higher is better (amota, mota, hota, idf1, ...), -1 when lower is (amotp, ids, faf, ...),
@@ -42,9 +47,10 @@ struct Check {
 };
 
 // One check per tolerance on the overall figures: worse than the baseline by more than its slack fails;
-// NaN where the baseline has a number fails; a metric absent from either file is a ConfigError.
+// NaN on either side fails unless `allow_nan` (a NaN baseline must not disable the check); a metric
+// absent from either file is a ConfigError.
 std::vector<Check> check_tolerances(const SummaryFigures& fresh, const SummaryFigures& baseline,
-                                    const std::vector<Tolerance>& tolerances);
+                                    const std::vector<Tolerance>& tolerances, bool allow_nan = false);
 
 // The side-by-side table: overall, per class and per scene (when both have scenes), better / worse marked.
 std::string format_comparison(const SummaryFigures& fresh, const SummaryFigures& baseline,
