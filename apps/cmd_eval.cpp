@@ -20,6 +20,7 @@
 #include "scoretrack/eval/metrics_output.hpp"
 #include "scoretrack/eval/run_evaluation.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/staging_directory.hpp"
 
 namespace scoretrack::app {
 namespace {
@@ -60,7 +61,10 @@ void run_eval(const EvalArgs& a) {
       a.config.empty() ? eval::default_eval_config() : eval::load_eval_config(a.config);
   if (!std::filesystem::is_regular_file(a.results))
     throw InputError(a.results, "", "results file does not exist");
+  // Every output path is checked before any work, side outputs as the main one.
   io::check_output_directory(a.output_dir, "--output-dir");
+  if (!a.events.empty()) io::check_output_file(a.events, "--events");
+  if (!a.render_curves.empty()) io::check_output_directory(a.render_curves, "--render-curves");
   // A missing plotting dependency is reported before any work is done.
   std::filesystem::path curves_script;
   if (!a.render_curves.empty()) {
@@ -97,15 +101,28 @@ void run_eval(const EvalArgs& a) {
     request.rounding = options.distance_rounding;
     events = eval::event_log_json(prepared.gt, prepared.scenes, output.result, cfg, request);
   }
+  // The curves are drawn into a staging folder from a copy of the metrics files: if the script fails,
+  // nothing of this run is left under its final names.
+  std::optional<io::StagingDirectory> curves;
+  if (!curves_script.empty()) {
+    curves.emplace(a.render_curves);
+    const auto input = curves->path() / ".metrics";
+    eval::write_evaluation_files(input, output, extra ? &*extra : nullptr);
+    run_python_script(curves_script, {input.string(), "--out", curves->path().string()},
+                      "--render-curves " + a.render_curves);
+  }
+  std::optional<io::AtomicFile> events_file;
+  if (!a.events.empty()) {
+    events_file.emplace(a.events);
+    events_file->write(events);
+  }
   eval::write_evaluation_files(a.output_dir, output, extra ? &*extra : nullptr);
-  if (!a.events.empty()) io::write_file_atomically(a.events, events);
+  if (events_file) events_file->commit();
+  if (curves) curves->publish();
 
   std::cout << eval::format_metrics_table(output.result);
   if (extra) std::cout << eval::format_extra_metrics_table(*extra);
   std::cout << std::flush;
-  if (!curves_script.empty()) {
-    run_python_script(curves_script, {a.output_dir, "--out", a.render_curves}, "--render-curves");
-  }
   spdlog::info("wrote {} ({:.2f} s in total)",
                (std::filesystem::path(a.output_dir) / "metrics_summary.json").string(),
                std::chrono::duration<double>(clock::now() - start).count());
@@ -151,7 +168,12 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
       ->check(integer_in<unsigned>(0))
       ->capture_default_str();
-  cmd->callback([args] { run_eval(*args); });
+  cmd->callback([args, cmd] {
+    // --scenes replaces the split: a --split given with it would be ignored.
+    if (cmd->count("--split") && !args->scenes.empty())
+      throw ConfigError("eval: give either --split or --scenes, not both");
+    run_eval(*args);
+  });
 }
 
 }  // namespace scoretrack::app

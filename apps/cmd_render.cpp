@@ -1,15 +1,20 @@
 // scoretrack render: bird's-eye pictures of one scene with the evaluation's TP / FP / FN / id switches.
 #include <spdlog/spdlog.h>
 
+#include <charconv>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string_view>
 
 #include "commands.hpp"
 #include "python_script.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/eval/evaluate.hpp"
 #include "scoretrack/eval/event_log.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/staging_directory.hpp"
 
 namespace scoretrack::app {
 namespace {
@@ -21,15 +26,53 @@ struct RenderArgs {
   unsigned threads = 0;
 };
 
+// --frames A:B (either side may be empty: the scene's first or last frame) as [start, stop); nullopt ends.
+struct FrameRange {
+  std::optional<long> start, stop;
+};
+
+FrameRange parse_frame_range(const std::string& text) {
+  FrameRange r;
+  if (text.empty()) return r;
+  const auto colon = text.find(':');
+  const auto bad = [&](const std::string& why) {
+    throw ConfigError("--frames " + in_quotes(text) + ": " + why);
+  };
+  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
+    bad("expected A:B (frames A to B-1)");
+  const auto number = [&](std::string_view part) -> std::optional<long> {
+    if (part.empty()) return std::nullopt;
+    long v = 0;
+    const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+    if (ec != std::errc() || ptr != part.data() + part.size() || v < 0)
+      bad("expected A:B with non-negative integers");
+    return v;
+  };
+  r.start = number(std::string_view(text).substr(0, colon));
+  r.stop = number(std::string_view(text).substr(colon + 1));
+  if (r.start && r.stop && *r.start >= *r.stop)
+    bad("the range is empty or reversed (frames A to B-1 need A < B)");
+  if (r.stop && *r.stop == 0) bad("the range is empty");
+  return r;
+}
+
 void run_render(const RenderArgs& a) {
+  // Every parameter and output path is checked before the evaluation runs.
   eval::EventLogRequest request;
   if (a.compat == "1.4" || a.compat == "1.4.0")
     request.compat = eval::MotmetricsCompat::v1_4;
   else if (a.compat == "1.1" || a.compat == "1.1.3")
     request.compat = eval::MotmetricsCompat::v1_1;
   else
-    throw ConfigError("--motmetrics-compat: expected 1.4 or 1.1, got '" + a.compat + "'");
-  if (!a.cls.empty() && !parse_class(a.cls)) throw ConfigError("--class: unknown class '" + a.cls + "'");
+    throw ConfigError("--motmetrics-compat: expected 1.4 or 1.1, got " + in_quotes(a.compat));
+  std::optional<ObjectClass> cls;
+  if (!a.cls.empty()) {
+    cls = parse_class(a.cls);
+    if (!cls || !is_tracking_class(*cls))
+      throw ConfigError("--class: " + in_quotes(a.cls) + " is not a nuScenes tracking class");
+  }
+  const FrameRange range = parse_frame_range(a.frames);
+  io::check_output_directory(a.out, "--out");
   const auto script = find_script("render_scene.py");
   require_matplotlib("render");
   const eval::EvalConfig cfg =
@@ -39,9 +82,25 @@ void run_render(const RenderArgs& a) {
 
   // The whole split is evaluated: its score thresholds decide which boxes the events of the scene count.
   const eval::GroundTruth gt = eval::load_ground_truth({a.dataroot, a.version, a.split, {}});
-  bool found = false;
-  for (const auto& s : gt.scenes) found = found || s.name == a.scene;
-  if (!found) throw ConfigError("--scene: '" + a.scene + "' is not a scene of split '" + a.split + "'");
+  const eval::GtScene* scene = nullptr;
+  for (const auto& s : gt.scenes)
+    if (s.name == a.scene) scene = &s;
+  if (!scene)
+    throw ConfigError("--scene: " + in_quotes(a.scene) + " is not a scene of split " + in_quotes(a.split));
+  const auto frames = static_cast<long>(scene->samples.size());
+  if ((range.stop && *range.stop > frames) || (range.start && *range.start >= frames)) {
+    throw ConfigError(concat("--frames ", in_quotes(a.frames), ": scene ", excerpt(a.scene),
+                             " has frames 0 to ", std::to_string(frames - 1)));
+  }
+  if (cls) {
+    bool has_class = false;
+    for (const auto& s : gt.scenes)
+      for (const auto& sample : s.samples)
+        for (const auto& b : sample.boxes) has_class = has_class || b.name == *cls;
+    if (!has_class)
+      throw ConfigError(concat("--class ", excerpt(a.cls), ": not evaluated (split ", excerpt(a.split),
+                               " has no ground truth of it)"));
+  }
   const eval::TrackingResults results = eval::load_tracking_results(a.results, gt, cfg);
   const auto scenes = eval::build_scene_tracks(gt, results, cfg, nullptr, nullptr, a.threads, true);
   eval::EvalOptions options;
@@ -50,14 +109,18 @@ void run_render(const RenderArgs& a) {
   const eval::EvalResult result = eval::evaluate_tracks(scenes, cfg, options);
   request.scenes = {a.scene};
 
-  std::filesystem::create_directories(a.out);
-  const auto events = std::filesystem::path(a.out) / ("events_" + a.scene + ".json");
+  // The events file and the pictures appear in --out only when the script has drawn all of them.
+  io::StagingDirectory staging(a.out);
+  const auto name = "events_" + a.scene + ".json";
+  const auto events = staging.path() / name;
   io::write_file_atomically(events, eval::event_log_json(gt, scenes, result, cfg, request));
   std::vector<std::string> script_args = {
-      events.string(), "--scene", a.scene, "--out", a.out, "--trail", std::to_string(a.trail)};
+      events.string(),        "--scene", a.scene, "--out", staging.path().string(), "--trail",
+      std::to_string(a.trail)};
   if (!a.cls.empty()) script_args.insert(script_args.end(), {"--class", a.cls});
   if (!a.frames.empty()) script_args.insert(script_args.end(), {"--frames", a.frames});
-  run_python_script(script, script_args, "render");
+  run_python_script(script, script_args, "render --out " + a.out);
+  staging.publish();
 }
 
 }  // namespace

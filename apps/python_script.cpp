@@ -2,12 +2,16 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <spdlog/spdlog.h>
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 
 extern char** environ;
 
@@ -16,8 +20,8 @@ namespace {
 
 constexpr const char* kInstall = "apt-get install python3-matplotlib";
 
-// Exit status of the program, -1 when it cannot be started.
-int spawn(const std::vector<std::string>& argv, bool silent) {
+// Exit status of the program, -1 when it cannot be started. With `stderr_fd`, its stderr goes there.
+int spawn(const std::vector<std::string>& argv, bool silent, int stderr_fd = -1) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -27,6 +31,7 @@ int spawn(const std::vector<std::string>& argv, bool silent) {
     posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
     posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
   }
+  if (stderr_fd >= 0) posix_spawn_file_actions_adddup2(&actions, stderr_fd, 2);
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -78,9 +83,27 @@ void run_python_script(const std::filesystem::path& script, const std::vector<st
                        const std::string& what) {
   std::vector<std::string> argv = {python_interpreter(), script.string()};
   argv.insert(argv.end(), args.begin(), args.end());
-  const int rc = spawn(argv, false);
-  if (rc != 0)
-    throw Error(what + ": " + script.string() + " failed (exit status " + std::to_string(rc) + ")");
+  // The script's stderr is kept: on failure its last line (the reason, e.g. the OSError of a full disk)
+  // ends our one-line error instead of a traceback followed by an exit status.
+  const int err = ::memfd_create("scoretrack-script-stderr", MFD_CLOEXEC);
+  const int rc = spawn(argv, false, err);
+  std::string text;
+  if (err >= 0) {
+    char buf[4096];
+    ::lseek(err, 0, SEEK_SET);
+    for (ssize_t n; (n = ::read(err, buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(n));
+    ::close(err);
+  }
+  if (rc == 0) {
+    if (!text.empty()) std::fputs(text.c_str(), stderr);  // its warnings, as before
+    return;
+  }
+  if (!text.empty()) spdlog::debug("{} stderr:\n{}", script.filename().string(), text);
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  const auto nl = text.rfind('\n');
+  const std::string last = nl == std::string::npos ? text : text.substr(nl + 1);
+  throw Error(what + ": " + script.filename().string() + " failed" +
+              (last.empty() ? " (exit status " + std::to_string(rc) + ")" : ": " + excerpt(last, 300)));
 }
 
 }  // namespace scoretrack::app

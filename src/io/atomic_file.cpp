@@ -192,6 +192,8 @@ void check_output_file(const std::filesystem::path& file, std::string_view flag)
   const auto parent = file.parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent))
     fail(parent.string() + (std::filesystem::exists(parent) ? " is not a directory" : " does not exist"));
+  const std::filesystem::path dir = parent.empty() ? std::filesystem::path(".") : parent;
+  if (::access(dir.c_str(), W_OK) != 0) fail(dir.string() + " is not writable: " + std::strerror(errno));
 }
 
 }  // namespace scoretrack::io

@@ -1,6 +1,8 @@
 // eval --extra-metrics / --render-curves and scoretrack compare, run through the binary.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -131,6 +133,91 @@ TEST(EvalRenderCurves, MissingMatplotlibIsOneClearLineBeforeAnyWork) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("apt-get install python3-matplotlib"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "out" / "metrics_summary.json"));
+}
+
+// No staging folder of a failed side output is left beside its destination.
+void expect_no_staging_left(const std::filesystem::path& dir) {
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_FALSE(e.path().filename().string().starts_with(".scoretrack-staging-")) << e.path();
+}
+
+// An interpreter that reports matplotlib as present and runs scripts with python3 (the scripts below
+// stand in for the plotting ones and need no matplotlib).
+std::string fake_python_env(const TempDir& dir, const std::string& script_name, const std::string& script) {
+  const auto scripts = dir.path() / "fake_scripts";
+  std::filesystem::create_directories(scripts);
+  std::ofstream(scripts / script_name) << script;
+  const auto python = dir.path() / "fake_python";
+  std::ofstream(python) << "#!/bin/sh\nif [ \"$1\" = -c ]; then exit 0; fi\nexec python3 \"$@\"\n";
+  std::filesystem::permissions(python, std::filesystem::perms::owner_all);
+  return "SCORETRACK_PYTHON=" + python.string() + " SCORETRACK_SCRIPTS_DIR=" + scripts.string();
+}
+
+// A plotting script that draws one picture, then fails the way a full disk makes matplotlib fail.
+const char* kFullDiskScript = R"(import sys, os
+out = sys.argv[sys.argv.index("--out") + 1]
+open(os.path.join(out, "motar.png"), "w").write("partial")
+sys.stderr.write("Traceback (most recent call last):\n  File x, line 1\n")
+sys.stderr.write("OSError: [Errno 28] No space left on device: 'motp.png'\n")
+sys.exit(1)
+)";
+
+TEST(EvalSideOutputs, BadPathsAreRefusedBeforeAnyWork) {
+  TempDir dir;
+  write_database(dir);
+  std::ofstream(dir.path() / "a_file") << "x";
+  const std::pair<std::string, std::string> cases[] = {
+      {" --events " + (dir.path() / "missing" / "events.json").string(), "--events"},
+      {" --events " + dir.path().string(), "is a directory"},
+      {" --render-curves " + (dir.path() / "a_file").string(), "--render-curves"},
+      {" --render-curves " + (dir.path() / "a_file" / "sub").string(), "is not a directory"},
+  };
+  for (const auto& [flags, message] : cases) {
+    const CliRun r = run(eval_args(dir, "out") + flags, dir, fake_python_env(dir, "render_curves.py", ""));
+    EXPECT_EQ(r.status, 2) << flags << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << flags << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "out")) << flags;
+  }
+  if (::geteuid() != 0) {  // root writes anywhere
+    std::filesystem::create_directories(dir.path() / "ro");
+    std::filesystem::permissions(dir.path() / "ro",
+                                 std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+    const CliRun r = run(eval_args(dir, "out") + " --events " + (dir.path() / "ro" / "e.json").string(), dir);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("not writable"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "out"));
+    std::filesystem::permissions(dir.path() / "ro", std::filesystem::perms::owner_all);
+  }
+}
+
+TEST(EvalOptions, ASplitGivenWithScenesIsRefusedNotIgnored) {
+  TempDir dir;
+  write_database(dir);
+  const CliRun r = run(eval_args(dir, "out") + " --scenes scene-9001", dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("either --split or --scenes"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out"));
+}
+
+TEST(EvalSideOutputs, AFailingCurveScriptLeavesNothingOfTheRunAndNamesPathAndReason) {
+  TempDir dir;
+  write_database(dir);
+  const auto plots = dir.path() / "plots";
+  const auto events = dir.path() / "events.json";
+  const CliRun r =
+      run(eval_args(dir, "out") + " --events " + events.string() + " --render-curves " + plots.string(), dir,
+          fake_python_env(dir, "render_curves.py", kFullDiskScript));
+  EXPECT_EQ(r.status, 1) << r.err;
+  std::string last = r.err;
+  while (!last.empty() && last.back() == '\n') last.pop_back();
+  last = last.substr(last.rfind('\n') == std::string::npos ? 0 : last.rfind('\n') + 1);
+  EXPECT_NE(last.find("--render-curves " + plots.string()), std::string::npos) << r.err;
+  EXPECT_NE(last.find("No space left on device"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("Traceback"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out" / "metrics_summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(events));
+  EXPECT_FALSE(std::filesystem::exists(plots));
+  expect_no_staging_left(dir.path());
 }
 
 TEST(EvalEvents, ListEveryMatchMissFalsePositiveAndSwitchWithPositions) {
@@ -290,6 +377,72 @@ TEST(Compare, BadInputExitsWithTwo) {
   EXPECT_EQ(run("compare " + base + " " + base + " --tolerance amota=x", dir).status, 2);
 }
 
+// write_summary() with the overall "amota" replaced by the devkit's bare NaN token.
+void write_summary_with_nan_amota(const std::filesystem::path& p) {
+  write_summary(p, 0.5, 0.6, 100);
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string s = ss.str();
+  const auto at = s.find("\"amota\": 0.5", s.find("\"eval_time\""));
+  ASSERT_NE(at, std::string::npos) << s;
+  s.replace(at, std::string("\"amota\": 0.500000").size(), "\"amota\": NaN");
+  std::ofstream(p) << s;
+}
+
+TEST(Compare, NanInTheBaselineFailsUnlessAllowed) {
+  TempDir dir;
+  write_summary(dir.path() / "new" / "metrics_summary.json", 0.700, 0.600, 100);
+  write_summary_with_nan_amota(dir.path() / "base" / "metrics_summary.json");
+  const std::string args = "compare " + (dir.path() / "new" / "metrics_summary.json").string() + " " +
+                           (dir.path() / "base" / "metrics_summary.json").string();
+  const CliRun r = run(args, dir);
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("amota"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("NaN"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("amota      0.7000          nan        [ok]"), std::string::npos) << r.out;
+  const CliRun allowed = run(args + " --allow-nan", dir);
+  EXPECT_EQ(allowed.status, 0) << allowed.err;
+}
+
+TEST(Compare, NanInTheNewRunFailsUnlessAllowed) {
+  TempDir dir;
+  write_summary_with_nan_amota(dir.path() / "new" / "metrics_summary.json");
+  write_summary(dir.path() / "base" / "metrics_summary.json", 0.700, 0.600, 100);
+  const std::string args = "compare " + (dir.path() / "new" / "metrics_summary.json").string() + " " +
+                           (dir.path() / "base" / "metrics_summary.json").string();
+  EXPECT_EQ(run(args, dir).status, 1);
+  EXPECT_EQ(run(args + " --allow-nan", dir).status, 0);
+  // A NaN in a metric that is not checked (lgd is NaN in both) does not fail.
+  EXPECT_EQ(run(args + " --tolerance mota=0", dir).status, 0);
+}
+
+TEST(Compare, ReadsTheSummaryInsideEvalOutputFolders) {
+  TempDir dir;
+  write_summary(dir.path() / "new" / "metrics_summary.json", 0.690, 0.600, 100);
+  write_summary(dir.path() / "base" / "metrics_summary.json", 0.700, 0.600, 100);
+  const CliRun r =
+      run("compare " + (dir.path() / "new").string() + " " + (dir.path() / "base").string(), dir);
+  EXPECT_EQ(r.status, 1) << r.err;  // amota worse by 0.01: the folders' summaries were read
+  EXPECT_NE(r.err.find("amota"), std::string::npos) << r.err;
+  std::filesystem::create_directories(dir.path() / "empty");
+  const CliRun e =
+      run("compare " + (dir.path() / "empty").string() + " " + (dir.path() / "base").string(), dir);
+  EXPECT_EQ(e.status, 2);
+  EXPECT_NE(e.err.find("empty: a folder without metrics_summary.json"), std::string::npos) << e.err;
+}
+
+TEST(Compare, AnUnwritableJunitPathIsRefusedBeforeTheComparison) {
+  TempDir dir;
+  write_summary(dir.path() / "base" / "metrics_summary.json", 0.7, 0.6, 100);
+  const std::string base = (dir.path() / "base" / "metrics_summary.json").string();
+  const CliRun r =
+      run("compare " + base + " " + base + " --junit " + (dir.path() / "no" / "r.xml").string(), dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--junit"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("Overall"), std::string::npos) << r.out;
+}
+
 TEST(Compare, ToleranceSyntax) {
   const auto t = parse_tolerances("amota=0.005,ids=5%");
   ASSERT_EQ(t.size(), 2u);
@@ -299,6 +452,53 @@ TEST(Compare, ToleranceSyntax) {
   EXPECT_EQ(t[1].value, 5);
   EXPECT_EQ(metric_direction("ids"), -1);
   EXPECT_EQ(metric_direction("hota"), 1);
+}
+
+std::string render_args(const TempDir& dir, const std::filesystem::path& out) {
+  return "render --results " + (dir.path() / "results.json").string() + " --dataroot " + dir.path().string() +
+         " --version v1.0-mini --split mysplit --scene scene-9001 --out " + out.string();
+}
+
+TEST(Render, BadFramesAndClassesAreRefusedBeforeTheEvaluation) {
+  TempDir dir;
+  write_database(dir);
+  const auto out = dir.path() / "pics";
+  const std::string env = fake_python_env(dir, "render_scene.py", "import sys\nsys.exit(0)\n");
+  const std::pair<std::string, std::string> cases[] = {
+      {"--frames 4:1", "reversed"},
+      {"--frames 2:2", "empty"},
+      {"--frames a:3", "integers"},
+      {"--frames 3", "A:B"},
+      {"--frames 1:2:3", "A:B"},
+      {"--frames -1:3", "integers"},
+      {"--frames 0:99", "0 to 5"},
+      {"--frames 7:", "0 to 5"},
+      {"--class barrier", "tracking class"},
+      {"--class spaceship", "tracking class"},
+      {"--class bus", "not evaluated"},
+  };
+  for (const auto& [flags, message] : cases) {
+    const CliRun r = run(render_args(dir, out) + " " + flags, dir, env);
+    EXPECT_EQ(r.status, 2) << flags << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << flags << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << flags;
+  }
+  std::ofstream(dir.path() / "a_file") << "x";
+  const CliRun r = run(render_args(dir, dir.path() / "a_file"), dir, env);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+}
+
+TEST(Render, AFailingPictureScriptLeavesNoEventsFileOrPictures) {
+  TempDir dir;
+  write_database(dir);
+  const auto out = dir.path() / "pics";
+  const CliRun r = run(render_args(dir, out), dir, fake_python_env(dir, "render_scene.py", kFullDiskScript));
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("render --out " + out.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  expect_no_staging_left(dir.path());
 }
 
 }  // namespace
