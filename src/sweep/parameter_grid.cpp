@@ -212,6 +212,12 @@ ParameterGrid make_grid(tracking::TrackerConfig base, std::vector<GridAxis> axes
     if (!seen.insert(a.name).second)
       throw ConfigError("grid: parameter " + excerpt(a.name) + " is given twice");
     if (a.values.empty()) throw ConfigError("grid: parameter " + excerpt(a.name) + " has no values");
+    // As `track --set preset=`: a preset replaces the whole config, so the base config and the values
+    // of the other axes would be silently discarded.
+    if (a.name == "preset")
+      throw ConfigError("grid: parameter " + excerpt(a.name) +
+                        " would replace the whole config (discarding the base config and the other axes); "
+                        "run one sweep per preset with --config NAME");
   }
   ParameterGrid grid(base, axes);
   // Before any value is checked: checking a million values of a grid that is refused anyway takes long.

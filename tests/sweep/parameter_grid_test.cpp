@@ -140,5 +140,19 @@ TEST(Sharding, ShardSpecIsParsedAndChecked) {
   }
 }
 
+// track refuses --set preset=NAME (it would discard the other settings); a preset axis would discard the
+// base config and the other axes the same way.
+TEST(GridValidation, APresetAxisIsRefusedAsTrackRefusesSetPreset) {
+  for (const char* spec : {"preset=cbmot-score,centerpoint", "preset=cbmot-score"}) {
+    try {
+      make_grid({}, {parse_axis("decay=0.1,0.2"), parse_axis(spec)}, 100);
+      ADD_FAILURE() << spec;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("--config NAME"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(make_grid({}, {parse_axis(spec)}, 100), ConfigError) << spec;
+  }
+}
+
 }  // namespace
 }  // namespace scoretrack::sweep

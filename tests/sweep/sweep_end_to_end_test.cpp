@@ -398,6 +398,12 @@ TEST(SweepCommand, FusionWithoutCameraTrackletsOrWithPerClassIsRefusedBeforeLoad
     EXPECT_EQ(r.output.find("loaded"), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(out / kResultsJsonl)) << flags;
   }
+  // As `track --set preset=`: a preset axis would discard --config and the other axes.
+  const auto p = run_cli(base + "--config cbmot-score --grid preset=cbmot-fusion,centerpoint --out " +
+                         (dir / "p").string());
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find("--config NAME"), std::string::npos) << p.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "p"));
   const auto r = run_cli(base + "--grid decay=0.1 --fuse " + (dir / "missing.json").string() + " --out " +
                          (dir / "m").string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
