@@ -63,7 +63,7 @@ void run_eval(const EvalArgs& a) {
     throw InputError(a.results, "", "results file does not exist");
   // Every output path is checked before any work, side outputs as the main one.
   io::check_output_directory(a.output_dir, "--output-dir");
-  if (!a.events.empty()) io::check_output_file(a.events, "--events");
+  if (!a.events.empty()) io::check_output_file_in_new_folder(a.events, "--events");
   if (!a.render_curves.empty()) io::check_output_directory(a.render_curves, "--render-curves");
   // A missing plotting dependency is reported before any work is done.
   std::filesystem::path curves_script;
@@ -113,6 +113,8 @@ void run_eval(const EvalArgs& a) {
   }
   std::optional<io::AtomicFile> events_file;
   if (!a.events.empty()) {
+    if (const auto folder = std::filesystem::path(a.events).parent_path(); !folder.empty())
+      std::filesystem::create_directories(folder);  // e.g. inside --output-dir
     events_file.emplace(a.events);
     events_file->write(events);
   }

@@ -196,4 +196,11 @@ void check_output_file(const std::filesystem::path& file, std::string_view flag)
   if (::access(dir.c_str(), W_OK) != 0) fail(dir.string() + " is not writable: " + std::strerror(errno));
 }
 
+void check_output_file_in_new_folder(const std::filesystem::path& file, std::string_view flag) {
+  if (std::filesystem::is_directory(file))
+    throw ConfigError(std::string(flag) + " " + file.string() + ": is a directory");
+  const auto parent = file.parent_path();
+  check_output_directory(parent.empty() ? std::filesystem::path(".") : parent, flag);
+}
+
 }  // namespace scoretrack::io

@@ -167,7 +167,7 @@ TEST(EvalSideOutputs, BadPathsAreRefusedBeforeAnyWork) {
   write_database(dir);
   std::ofstream(dir.path() / "a_file") << "x";
   const std::pair<std::string, std::string> cases[] = {
-      {" --events " + (dir.path() / "missing" / "events.json").string(), "--events"},
+      {" --events " + (dir.path() / "a_file" / "events.json").string(), "--events"},
       {" --events " + dir.path().string(), "is a directory"},
       {" --render-curves " + (dir.path() / "a_file").string(), "--render-curves"},
       {" --render-curves " + (dir.path() / "a_file" / "sub").string(), "is not a directory"},
@@ -197,6 +197,16 @@ TEST(EvalOptions, ASplitGivenWithScenesIsRefusedNotIgnored) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("either --split or --scenes"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "out"));
+}
+
+TEST(EvalSideOutputs, AnEventsFileInAFolderStillToBeCreatedIsWritten) {
+  TempDir dir;
+  write_database(dir);
+  const auto events = dir.path() / "out" / "events" / "events.json";
+  const CliRun r = run(eval_args(dir, "out") + " --events " + events.string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "metrics_summary.json"));
+  EXPECT_EQ(json::parse(slurp(events))["format"], "scoretrack-events/2");
 }
 
 TEST(EvalSideOutputs, AFailingCurveScriptLeavesNothingOfTheRunAndNamesPathAndReason) {

@@ -57,6 +57,11 @@ void check_output_directory(const std::filesystem::path& dir, std::string_view f
 // `file` is a directory or its directory does not exist.
 void check_output_file(const std::filesystem::path& file, std::string_view flag);
 
+// The same for an output file whose folder is created when writing (as output folders are): a
+// ConfigError naming `flag` if `file` is a directory, or its folder could not be created or written
+// (check_output_directory).
+void check_output_file_in_new_folder(const std::filesystem::path& file, std::string_view flag);
+
 // Writes a whole small file atomically.
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes);
 
