@@ -7,6 +7,7 @@
 #include "log_sink.hpp"
 #include "progress_log.hpp"
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/persist/ois_simulation.hpp"
 #include "scoretrack/sim/simulate.hpp"
@@ -66,7 +67,7 @@ py::dict simulate(py::handle out_dir, long long scenes, long long seed, const st
   if (seed < 0) throw ConfigError("seed must not be negative");
   if (boxes_per_sample < 0) throw ConfigError("boxes_per_sample must not be negative");
   const auto d = sim::parse_difficulty(difficulty);
-  if (!d) throw ConfigError("difficulty must be easy, nuscenes or hard, got '" + difficulty + "'");
+  if (!d) throw ConfigError("difficulty must be easy, nuscenes or hard, got " + in_quotes(difficulty));
   sim::SimulateOptions options;
   options.out_dir = path_arg(out_dir, "out_dir");
   options.scenes = static_cast<std::size_t>(scenes);
