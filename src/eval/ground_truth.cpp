@@ -12,8 +12,7 @@ void GroundTruth::build_index() {
       const auto& token = scenes[s].samples[k].token;
       if (!index_.emplace(token, SampleRef{static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(k)})
                .second) {
-        throw InputError("sample.json", "sample " + excerpt(token),
-                         "sample appears in more than one scene chain");
+        throw InputError("sample.json", sample_place(token), "sample appears in more than one scene chain");
       }
     }
   }

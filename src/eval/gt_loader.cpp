@@ -195,7 +195,7 @@ GroundTruth load_ground_truth(const GtLoadRequest& req) {
     for (auto& s : scene.samples) {
       const auto it = pose_of_sample.find(s.token);
       if (it == pose_of_sample.end()) {
-        throw InputError(table("sample_data").string(), "sample " + excerpt(s.token),
+        throw InputError(table("sample_data").string(), sample_place(s.token),
                          "no LIDAR_TOP key frame for this sample");
       }
       if (!found_poses.count(it->second)) {

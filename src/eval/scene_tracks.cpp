@@ -256,7 +256,7 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
     const GtSample& s = scene.samples[f];
     st.timestamps[f] = s.timestamp;
     if (f > 0 && !(s.timestamp > st.timestamps[f - 1])) {
-      throw InputError("sample.json", "sample " + excerpt(s.token),
+      throw InputError("sample.json", sample_place(s.token),
                        "timestamps do not increase along the scene's chain");
     }
     for (const GtBox& b : s.boxes) {

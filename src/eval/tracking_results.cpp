@@ -26,7 +26,7 @@ bool all_finite(const std::array<double, N>& a) {
 }
 
 void check_box(const TrackBox& b, const std::string& source, const std::string& token, std::size_t index) {
-  const auto place = [&] { return "sample " + excerpt(token) + ", box " + std::to_string(index); };
+  const auto place = [&] { return sample_place(token) + ", box " + std::to_string(index); };
   if (!is_tracking_class(b.name)) {
     throw InputError(source, place(),
                      "tracking_name '" + std::string(class_name(b.name)) + "' is not a tracking class");
@@ -45,12 +45,12 @@ void validate_tracking_results(const TrackingResults& results, const GroundTruth
   for (const auto& [token, boxes] : results.samples) {
     const bool in_split = gt.find(token).has_value();
     if (!in_split && !gt.custom_split) {
-      throw InputError(source, "sample " + excerpt(token),
+      throw InputError(source, sample_place(token),
                        "sample token is not in split '" + excerpt(gt.split) + "'");
     }
     if (!in_split) continue;  // custom splits: samples outside the split are not read
     if (boxes.size() > cfg.max_boxes_per_sample) {
-      throw InputError(source, "sample " + excerpt(token),
+      throw InputError(source, sample_place(token),
                        std::to_string(boxes.size()) + " boxes; at most " +
                            std::to_string(cfg.max_boxes_per_sample) + " per sample are allowed");
     }
@@ -60,7 +60,7 @@ void validate_tracking_results(const TrackingResults& results, const GroundTruth
   for (const auto& scene : gt.scenes) {
     for (const auto& s : scene.samples) {
       if (!results.samples.count(s.token)) {
-        throw InputError(source, "sample " + excerpt(s.token),
+        throw InputError(source, sample_place(s.token),
                          "sample of split '" + excerpt(gt.split) + "' (scene " + excerpt(scene.name) +
                              ") is missing from the results");
       }

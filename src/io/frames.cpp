@@ -166,11 +166,9 @@ std::vector<Frame> frames_from_tables(const std::filesystem::path& dataroot, con
     while (!token.empty()) {
       const auto s = samples.find(token);
       if (s == samples.end())
-        throw InputError(sample_file, "sample " + excerpt(token) + " of " + excerpt(name),
-                         "sample not in table");
+        throw InputError(sample_file, sample_place(token) + " of " + excerpt(name), "sample not in table");
       if (s->second.scene_token != scene_token_by_name[name]) {
-        throw InputError(sample_file, "sample " + excerpt(token),
-                         "belongs to another scene than " + excerpt(name));
+        throw InputError(sample_file, sample_place(token), "belongs to another scene than " + excerpt(name));
       }
       frames.push_back({token, static_cast<double>(s->second.timestamp) * 1e-6, first});
       first = false;

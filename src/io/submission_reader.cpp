@@ -340,7 +340,7 @@ void SubmissionReader::scan(const ScanVisitor* visitor) {
             scan.expect(':', "':' after a sample token");
             scan.skip_ws();
             if (scan.peek() != '[') {
-              scan.fail(concat("sample ", excerpt(token), ": expected an array of boxes"));
+              scan.fail(concat(sample_place(token), ": expected an array of boxes"));
             }
             if (impl_->index.count(token)) {
               throw InputError(path_.string(), "byte " + std::to_string(key_offset),
@@ -530,8 +530,7 @@ std::span<const SubmissionBox> SampleParser::parse(const char* data, std::size_t
   const bool tracking = options_.kind == SubmissionKind::tracking;
   std::size_t box_index = 0;
   auto fail_box = [&](const std::string& what) {
-    throw InputError(file_, concat("sample ", excerpt(sample.token), ", box ", std::to_string(box_index)),
-                     what);
+    throw InputError(file_, concat(sample_place(sample.token), ", box ", std::to_string(box_index)), what);
   };
 
   // The DOM of one sample (a few hundred kB at most); simdjson picks the best kernel at run time.
@@ -546,8 +545,7 @@ std::span<const SubmissionBox> SampleParser::parse(const char* data, std::size_t
   }
   if (err) {
     throw InputError(
-        file_,
-        concat("sample ", excerpt(sample.token), " (array at byte ", std::to_string(sample.offset), ")"),
+        file_, concat(sample_place(sample.token), " (array at byte ", std::to_string(sample.offset), ")"),
         std::string("malformed JSON: ") + simdjson::error_message(err));
   }
   simdjson::dom::array arr;
