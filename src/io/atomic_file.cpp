@@ -192,6 +192,15 @@ void check_output_file(const std::filesystem::path& file, std::string_view flag)
   const auto parent = file.parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent))
     fail(parent.string() + (std::filesystem::exists(parent) ? " is not a directory" : " does not exist"));
+  const std::filesystem::path dir = parent.empty() ? std::filesystem::path(".") : parent;
+  if (::access(dir.c_str(), W_OK) != 0) fail(dir.string() + " is not writable: " + std::strerror(errno));
+}
+
+void check_output_file_in_new_folder(const std::filesystem::path& file, std::string_view flag) {
+  if (std::filesystem::is_directory(file))
+    throw ConfigError(std::string(flag) + " " + file.string() + ": is a directory");
+  const auto parent = file.parent_path();
+  check_output_directory(parent.empty() ? std::filesystem::path(".") : parent, flag);
 }
 
 }  // namespace scoretrack::io

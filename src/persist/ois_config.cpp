@@ -130,7 +130,7 @@ OisConfig parse_ois_config(std::string_view text, const std::string& source) {
     const std::string name = read_string(*p, where, "preset");
     const auto base = ois_preset(name);
     require(base.has_value(), where, "preset",
-            "unknown preset '" + excerpt(name) + "' (known: ois, ois-clean)");
+            "unknown preset " + in_quotes(name) + " (known: ois, ois-clean)");
     c = *base;
   }
   for (const auto& [key, value] : doc.items()) {
@@ -175,7 +175,7 @@ OisConfig parse_ois_config(std::string_view text, const std::string& source) {
     } else if (key == "overlap_min_extent") {
       c.overlap_min_extent = read_number(value, where, key);
     } else {
-      throw ConfigError(where + "unknown key '" + key + "' (known: " + kKnownKeys + ")");
+      throw ConfigError(where + "unknown key " + in_quotes(key) + " (known: " + kKnownKeys + ")");
     }
   }
   try {
