@@ -48,8 +48,10 @@ void run_tune_command(TuneArgs& a) {
   // Every parameter and output is checked before the inputs are read.
   io::check_output_file(o.out, "--out");
   (void)tracking::load_config(o.base);
+  std::filesystem::path plot_script;
   if (!o.report_dir.empty()) {
     io::check_output_directory(o.report_dir, "--report");
+    plot_script = find_script("plot_detector_stats.py");
     require_matplotlib("tune --report");
   }
   const auto outcome = tune::run_tune(o);
@@ -61,8 +63,7 @@ void run_tune_command(TuneArgs& a) {
       outcome.budget_spent ? ", budget spent" : "", o.out.string());
   if (!o.report_dir.empty()) {
     tune::write_tune_report(outcome, o, o.report_dir);
-    run_python_script(find_script("plot_detector_stats.py"),
-                      {(o.report_dir / "detector_stats.json").string(), o.report_dir.string()},
+    run_python_script(plot_script, {(o.report_dir / "detector_stats.json").string(), o.report_dir.string()},
                       "tune --report");
     spdlog::info("tune: report in {} (detector_stats.json, tune_report.md, *.png)", o.report_dir.string());
   }

@@ -18,8 +18,16 @@
 namespace {
 
 namespace fs = std::filesystem;
-using scoretrack::testing::run;
+using scoretrack::testing::CommandResult;
+using scoretrack::testing::run_shell;
 using scoretrack::testing::TempDir;
+
+// scoretrack ARGS from a scratch folder: the tests' working directory, the build tree, holds the binary
+// `scoretrack`, a regular file of the default --base preset's name.
+CommandResult run(const std::string& args) {
+  static const TempDir elsewhere;
+  return run_shell("cd '" + elsewhere.path().string() + "' && " + SCORETRACK_BINARY + " " + args);
+}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -87,8 +95,9 @@ TEST_F(TuneCli, AnInterruptedTuneResumesToTheSameConfig) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    const std::string cmd = std::string(SCORETRACK_BINARY) + " -q " + tune_args(out) + " 2>/dev/null";
-    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    const std::string cmd = "cd '" + out.parent_path().string() + "' && exec " + SCORETRACK_BINARY + " -q " +
+                            tune_args(out) + " 2>/dev/null";
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   // Interrupted once a few evaluations are in the state file (the fingerprint line + 4).
