@@ -150,6 +150,8 @@ TuneOutcome run_tune(const TuneOptions& o) {
                       " must be a Kalman tracker config without per_class entries or a fusion stage "
                       "(e.g. the preset scoretrack)");
   }
+  // The budget counts from here: loading and measuring are part of the minutes the user gave.
+  const auto start = Clock::now();
   spdlog::info("tune: loading the ground truth and the detections");
   sweep::SweepInputs inputs = sweep::load_sweep_inputs(o.inputs);
   sweep::check_sweep_inputs(inputs, o.inputs, false);
@@ -162,7 +164,8 @@ TuneOutcome run_tune(const TuneOptions& o) {
 
   EvaluationLog log(state_file(o.out), fingerprint(o));
   const double budget = o.minutes * 60.0;
-  const auto start = Clock::now();
+  double last_batch_seconds = 0.0;  // a batch is started only if one like the last still fits the budget
+  bool scoring_start = false;       // the base and the prior are scored whatever the budget
   const auto elapsed = [&] {
     return log.previous_seconds() + std::chrono::duration<double>(Clock::now() - start).count();
   };
@@ -179,7 +182,8 @@ TuneOutcome run_tune(const TuneOptions& o) {
       }
     }
     if (todo.empty()) return scores;
-    if (elapsed() >= budget) return scores;  // the uncached ones stay nullopt: the budget is spent
+    // The uncached ones stay nullopt: the budget is spent.
+    if (!scoring_start && elapsed() + last_batch_seconds >= budget) return scores;
     std::vector<std::exception_ptr> errors(configs.size());
     const unsigned eval_threads =
         std::max(1u, threads / static_cast<unsigned>(std::min<std::size_t>(todo.size(), threads)));
@@ -200,6 +204,7 @@ TuneOutcome run_tune(const TuneOptions& o) {
         if (e) std::rethrow_exception(e);
       }
       const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      last_batch_seconds = seconds;
       const std::size_t n = std::min(todo.size(), first + threads) - first;
       for (std::size_t k = first; k < first + n; ++k)
         log.add(tracking::to_json(configs[todo[k]]).dump(), *scores[todo[k]], seconds / n);
@@ -207,8 +212,9 @@ TuneOutcome run_tune(const TuneOptions& o) {
     return scores;
   };
   const auto must = [&](const tracking::TrackerConfig& c) {
+    scoring_start = true;
     auto s = evaluate({c}).front();
-    if (!s) throw Error("tune: the budget was spent before the base config was scored; give more --minutes");
+    scoring_start = false;
     return *s;
   };
 
