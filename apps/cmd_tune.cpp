@@ -96,6 +96,9 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--report", o.report_dir,
                   "Folder for the detector statistics, plots and before/after table");
   cmd->add_option("--out", o.out, "The tuned config to write (a config track --config takes)")->required();
+  cmd->add_flag(
+      "--ignore-extra-samples", o.ignore_extra_samples,
+      "Skip detections of samples outside the split or --scenes (e.g. tune on a few scenes of a file)");
   cmd->add_flag("--no-cache", args->no_cache, "Read the tables even if the ground-truth cache has them");
   cmd->add_option("--cache-dir", args->cache_dir, "Ground-truth cache folder (as eval --cache-dir)");
   cmd->callback([args] { run_tune_command(*args); });

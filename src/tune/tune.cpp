@@ -154,7 +154,7 @@ TuneOutcome run_tune(const TuneOptions& o) {
   const auto start = Clock::now();
   spdlog::info("tune: loading the ground truth and the detections");
   sweep::SweepInputs inputs = sweep::load_sweep_inputs(o.inputs);
-  sweep::check_sweep_inputs(inputs, o.inputs, false);
+  sweep::check_sweep_inputs(inputs, o.inputs, o.ignore_extra_samples);
   sweep::SweepData data = inputs.data();
   data.extra_metrics = o.metric == TuneMetric::hota;
 

@@ -121,6 +121,20 @@ TEST_F(TuneCli, AnInterruptedTuneResumesToTheSameConfig) {
   EXPECT_EQ(a, b);
 }
 
+TEST_F(TuneCli, TunesOnTheNamedScenesOfALargerFileWhenAskedToSkipTheOthers) {
+  const auto out = tmp_.path() / "scenes.json";
+  const std::string args = "tune --detections " + data() + "/detections.json --dataroot " + data() +
+                           " --scenes scene-0003 --minutes 60 --max-rounds 1 --out " + out.string();
+  auto r = run(args);
+  EXPECT_EQ(r.exit_code, 3) << r.output;  // the other scene's detections
+  EXPECT_NE(r.output.find("--ignore-extra-samples"), std::string::npos) << r.output;
+  r = run(args + " --ignore-extra-samples --metric hota");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(j["tuned"]["metric"], "hota");
+  EXPECT_EQ(j["tuned"]["scenes"], nlohmann::json::array({"scene-0003"}));
+}
+
 TEST_F(TuneCli, BadParametersAreRefusedBeforeAnyWork) {
   const auto out = tmp_.path() / "x.json";
   auto r = run(tune_args(out) + " --base cbmot-score");

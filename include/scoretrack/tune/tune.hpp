@@ -23,7 +23,8 @@ struct TuneOptions {
   std::string base = "scoretrack";  // a Kalman tracker preset or config file
   double minutes = 10.0;            // search budget, wall clock, summed over resumed runs
   TuneMetric metric = TuneMetric::amota;
-  unsigned threads = 2;  // configs evaluated at once
+  unsigned threads = 2;               // configs evaluated at once
+  bool ignore_extra_samples = false;  // detections outside the split or scenes: skipped, not an error
   std::size_t max_rounds = 12;
   std::filesystem::path out;         // TUNED.json
   std::filesystem::path report_dir;  // optional: detector_stats.json, tune_report.{json,md}
