@@ -72,7 +72,7 @@ class EvaluationLog {
   EvaluationLog(const std::filesystem::path& path, const std::string& fingerprint) : path_(path) {
     std::ifstream in(path);
     std::string line;
-    bool ours = false;
+    bool ours = false, foreign = false;
     while (std::getline(in, line)) {
       nlohmann::json j;
       try {
@@ -82,7 +82,8 @@ class EvaluationLog {
       }
       if (j.contains("fingerprint")) {
         ours = j["fingerprint"] == fingerprint;
-        if (!ours) break;
+        foreign = !ours;
+        if (foreign) break;
         continue;
       }
       if (!ours) break;
@@ -93,12 +94,13 @@ class EvaluationLog {
         break;
       }
     }
-    if (!ours && !cache_.empty()) cache_.clear();
-    if (ours && !cache_.empty()) {
+    if (foreign) {
+      cache_.clear();
+      seconds_ = 0.0;
+      spdlog::warn("tune: {} belongs to other inputs or settings; starting afresh", path.string());
+    } else if (!cache_.empty()) {
       spdlog::info("tune: resuming from {}: {} evaluations, {:.1f} min of search done", path.string(),
                    cache_.size(), seconds_ / 60.0);
-    } else if (std::filesystem::exists(path)) {
-      spdlog::warn("tune: {} belongs to other inputs or settings; starting afresh", path.string());
     }
     // Rewritten with what was kept, then appended to.
     out_.open(path, std::ios::trunc);
