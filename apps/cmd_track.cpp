@@ -17,7 +17,7 @@
 #include "scoretrack/fusion/fusion_runner.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/frames.hpp"
-#include "scoretrack/tracking/track_runner.hpp"
+#include "scoretrack/tracking/track_file.hpp"
 #include "scoretrack/tracking/training_pairs.hpp"
 
 namespace scoretrack::app {

@@ -508,13 +508,18 @@ std::string numeric_tracking_id(std::string json_text, bool is_integer, double v
   return "\x01" + json_text;
 }
 
-std::span<const SubmissionBox> SubmissionReader::read(const SampleSlice& sample) {
+std::string_view SubmissionReader::read_text(const SampleSlice& sample) {
   auto& impl = *impl_;
   const std::size_t len = static_cast<std::size_t>(sample.length);
   if (impl.slice.size() < len + simdjson::SIMDJSON_PADDING)
     impl.slice.resize(len + simdjson::SIMDJSON_PADDING);
   read_exact(impl.fd.get(), impl.slice.data(), sample.offset, len, path_.string());
-  return impl.parser.parse(impl.slice.data(), len, sample);
+  return {impl.slice.data(), len};
+}
+
+std::span<const SubmissionBox> SubmissionReader::read(const SampleSlice& sample) {
+  const std::string_view text = read_text(sample);
+  return impl_->parser.parse(text.data(), text.size(), sample);
 }
 
 std::span<const SubmissionBox> SampleParser::parse(const char* data, std::size_t len,

@@ -62,10 +62,33 @@ void TrackingWriter::write_sample(std::string_view token, std::span<const Tracke
   lock.unlock();
   s.token.assign(token);
   s.boxes.assign(boxes.begin(), boxes.end());
+  s.formatted.clear();
   lock.lock();
   queue_.push_back(std::move(s));
   lock.unlock();
   changed_.notify_all();
+}
+
+void TrackingWriter::write_formatted(std::string text) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < max_queued_ || error_; });
+  if (error_) std::rethrow_exception(error_);
+  Sample s;
+  s.formatted = std::move(text);
+  queue_.push_back(std::move(s));
+  lock.unlock();
+  changed_.notify_all();
+}
+
+void TrackingWriter::append_sample(JsonWriter& json, std::string_view token,
+                                   std::span<const TrackedBox> boxes, bool first) {
+  if (!first) json.raw(',');
+  json.string(token).raw(":[");
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    if (i) json.raw(',');
+    format_box(json, token, boxes[i]);
+  }
+  json.raw(']');
 }
 
 void TrackingWriter::run() {
@@ -82,16 +105,16 @@ void TrackingWriter::run() {
       queue_.pop_front();
       lock.unlock();
       changed_.notify_all();
-      if (!first_sample) json.raw(',');
-      first_sample = false;
-      json.string(s.token).raw(":[");
-      for (std::size_t i = 0; i < s.boxes.size(); ++i) {
-        if (i) json.raw(',');
-        format_box(json, s.token, s.boxes[i]);
+      if (!s.formatted.empty()) {
+        json.flush();
+        file_.write(s.formatted);
+        lock.lock();
+      } else {
+        append_sample(json, s.token, s.boxes, first_sample);
+        lock.lock();
+        free_.push_back(std::move(s));
       }
-      json.raw(']');
-      lock.lock();
-      free_.push_back(std::move(s));
+      first_sample = false;
     }
     // "meta" goes last, as CenterPoint writes it: it is only known once the whole input was scanned.
     json.raw("},\"meta\":").raw(meta_).raw("}\n");

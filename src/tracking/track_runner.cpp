@@ -15,7 +15,6 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/core/interrupt.hpp"
-#include "scoretrack/io/tracking_writer.hpp"
 
 namespace scoretrack::tracking {
 
@@ -63,6 +62,21 @@ std::span<const TrackOutput> FrameTracker::step(std::span<const Box> dets, doubl
 std::span<const MatchRecord> FrameTracker::last_matches() const {
   if (trackers_.size() != 1) return {};
   return trackers_.front()->last_matches();
+}
+
+std::vector<std::uint64_t> FrameTracker::ids_issued() const {
+  std::vector<std::uint64_t> ids;
+  for (const auto& t : trackers_) ids.push_back(t->ids_issued());
+  return ids;
+}
+
+void shift_ids(std::span<TrackOutput> boxes, std::span<const std::uint64_t> offsets) {
+  const std::uint64_t n = offsets.size();
+  if (n == 1) {
+    for (auto& b : boxes) b.id += offsets[0];
+    return;
+  }
+  for (auto& b : boxes) b.id = (b.id / n + offsets[b.id % n]) * n + b.id % n;  // FrameTracker::step's spacing
 }
 
 FrameLoop::FrameLoop(const TrackerConfig& config, FrameSink sink, MatchSink matches)
@@ -183,19 +197,6 @@ TrackRunStats track_detections(const TrackerConfig& config, const std::filesyste
   return stats;
 }
 
-TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::path& detections,
-                         const std::vector<io::Frame>& frames, const std::filesystem::path& output,
-                         const TrackRunOptions& options) {
-  io::TrackingWriter writer(output);
-  auto sink = [&](const io::Frame& frame, std::span<const TrackOutput> written) {
-    writer.write_sample(frame.token, written);
-  };
-  std::string meta;
-  const TrackRunStats stats = track_detections(config, detections, frames, sink, options, meta);
-  writer.finish(meta);
-  return stats;
-}
-
 TrackRunStats track_detection_samples(const TrackerConfig& config, const DetectionSamples& detections,
                                       const std::string& source, const std::vector<io::Frame>& frames,
                                       const FrameSink& sink, const TrackRunOptions& options,
@@ -233,13 +234,41 @@ TrackRunStats track_detection_samples(const TrackerConfig& config, const Detecti
   return stats;
 }
 
-FrameReadResult read_frames_in_order(const std::filesystem::path& detections,
-                                     const std::vector<io::Frame>& frames, const FrameReadOptions& options,
-                                     const FrameConsumer& consume) {
+FrameReadResult scan_frames_in_order(const std::filesystem::path& detections,
+                                     const std::vector<io::Frame>& frames, const FrameScanOptions& options,
+                                     const FrameTextConsumer& consume) {
   std::unordered_set<std::string_view> frame_tokens;
   frame_tokens.reserve(frames.size());
   for (const auto& f : frames) frame_tokens.insert(f.token);
 
+  std::size_t next = 0;
+  // Samples that come in frame order are consumed during the scan itself (one read of the file); the
+  // rest are read back by offset afterwards.
+  io::ScanVisitor visitor;
+  visitor.parse_now = [&](std::string_view token) {
+    if (!frame_tokens.count(token) && !options.ignore_extra_samples) {
+      throw InputError(detections.string(), sample_place(token),
+                       "not in the frame list (use --ignore-extra-samples to skip such samples)");
+    }
+    return next < frames.size() && frames[next].token == token;
+  };
+  visitor.on_text = [&](const io::SampleSlice& slice, std::string_view text) {
+    consume(next++, &slice, text);
+  };
+
+  io::SubmissionReader reader(detections, options.reader, visitor);
+  std::size_t extra = 0;
+  for (const auto& s : reader.samples()) extra += frame_tokens.count(s.token) ? 0 : 1;
+  for (; next < frames.size();) {
+    const auto* slice = reader.find(frames[next].token);
+    consume(next++, slice, slice ? reader.read_text(*slice) : std::string_view{});
+  }
+  return FrameReadResult{.extra_samples = extra, .meta_json = reader.meta_json()};
+}
+
+FrameReadResult read_frames_in_order(const std::filesystem::path& detections,
+                                     const std::vector<io::Frame>& frames, const FrameReadOptions& options,
+                                     const FrameConsumer& consume) {
   // Two stages on their own threads: this one reads and parses, `consumer` runs the frame loop. Bounded
   // queues keep memory flat; frame buffers are recycled.
   BoundedQueue<ParsedFrame> parsed_frames(32);
@@ -268,48 +297,28 @@ FrameReadResult read_frames_in_order(const std::filesystem::path& detections,
     }
   } join_on_exit{parsed_frames, consumer};
 
-  std::size_t next = 0;
-  auto run_frame = [&](std::span<const io::SubmissionBox> parsed, bool found) {
-    std::vector<Box> boxes = free_buffers.try_pop().value_or(std::vector<Box>{});
-    boxes.assign(parsed.begin(), parsed.end());
-    if (!parsed_frames.push({next, found, std::move(boxes)})) throw TrackingStopped{};
-    ++next;
-    if (options.progress) options.progress(next, frames.size());
-  };
-
-  // Samples that come in frame order are consumed during the scan itself (one read of the file); the
-  // rest are read back by offset afterwards.
-  io::ScanVisitor visitor;
-  visitor.parse_now = [&](std::string_view token) {
-    if (!frame_tokens.count(token) && !options.ignore_extra_samples) {
-      throw InputError(detections.string(), sample_place(token),
-                       "not in the frame list (use --ignore-extra-samples to skip such samples)");
-    }
-    return next < frames.size() && frames[next].token == token;
-  };
-  visitor.on_parsed = [&](const io::SampleSlice&, std::span<const io::SubmissionBox> parsed) {
-    run_frame(parsed, true);
-  };
-
-  std::optional<io::SubmissionReader> reader;
-  std::size_t extra = 0;
+  io::SampleParser parser(detections.string(), options.reader);
+  FrameReadResult read;
   try {
-    reader.emplace(detections, options.reader, visitor);
-    for (const auto& s : reader->samples()) extra += frame_tokens.count(s.token) ? 0 : 1;
-    for (; next < frames.size();) {
-      const auto* slice = reader->find(frames[next].token);
-      if (slice)
-        run_frame(reader->read(*slice), true);
-      else
-        run_frame({}, false);
-    }
+    read = scan_frames_in_order(
+        detections, frames, {.ignore_extra_samples = options.ignore_extra_samples, .reader = options.reader},
+        [&](std::size_t index, const io::SampleSlice* slice, std::string_view text) {
+          std::vector<Box> boxes = free_buffers.try_pop().value_or(std::vector<Box>{});
+          boxes.clear();
+          if (slice) {
+            const auto parsed = parser.parse(text.data(), text.size(), *slice);
+            boxes.assign(parsed.begin(), parsed.end());
+          }
+          if (!parsed_frames.push({index, slice != nullptr, std::move(boxes)})) throw TrackingStopped{};
+          if (options.progress) options.progress(index + 1, frames.size());
+        });
   } catch (const TrackingStopped&) {
     // consumer_error is rethrown below
   }
   parsed_frames.close();
   consumer.join();
   if (consumer_error) std::rethrow_exception(consumer_error);
-  return FrameReadResult{.extra_samples = extra, .meta_json = reader->meta_json()};
+  return read;
 }
 
 }  // namespace scoretrack::tracking

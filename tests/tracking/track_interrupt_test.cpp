@@ -8,7 +8,7 @@
 #include "../io/test_files.hpp"
 #include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/io/frames.hpp"
-#include "scoretrack/tracking/track_runner.hpp"
+#include "scoretrack/tracking/track_file.hpp"
 
 namespace {
 

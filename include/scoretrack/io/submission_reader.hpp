@@ -134,6 +134,10 @@ class SubmissionReader {
   // valid until the next call.
   std::span<const SubmissionBox> read(const SampleSlice& sample);
 
+  // The raw text of one sample (its '[' to its ']'), followed by SampleParser::padding() readable bytes,
+  // for a SampleParser elsewhere; valid until the next read() or read_text().
+  std::string_view read_text(const SampleSlice& sample);
+
  private:
   struct Impl;
   void scan(const ScanVisitor* visitor);

@@ -16,6 +16,7 @@
 
 #include "scoretrack/core/box.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/json_writer.hpp"
 
 namespace scoretrack::io {
 
@@ -28,6 +29,11 @@ class TrackingWriter {
 
   // Queues one sample (copied); blocks while the queue is full; rethrows an error of the writing thread.
   void write_sample(std::string_view token, std::span<const TrackedBox> boxes);
+  // Queues samples formatted elsewhere with append_sample (e.g. by several threads), in file order.
+  void write_formatted(std::string text);
+  // One sample as the writer formats it; `first`: the file's first sample (no comma before it).
+  static void append_sample(JsonWriter& json, std::string_view token, std::span<const TrackedBox> boxes,
+                            bool first);
   // Writes everything queued and the meta block, then renames the file into place.
   void finish(std::string_view meta_json);
 
@@ -35,6 +41,7 @@ class TrackingWriter {
   struct Sample {
     std::string token;
     std::vector<TrackedBox> boxes;
+    std::string formatted;  // write_formatted: the bytes to write instead
   };
   void run();
 

@@ -53,6 +53,7 @@ class PointTracker final : public Tracker {
 
   // Start of a scene: all tracklets are forgotten. Ids keep counting so they are unique in a file.
   void reset() override { tracks_.clear(); }
+  std::uint64_t ids_issued() const override { return next_id_; }
 
   // Processes one frame (lag in seconds since the previous frame of the scene) and returns the boxes
   // to write, in the reference order: matched, newborn, then activated coasting tracklets. The result

@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct TrackRunOptions {
   std::map<std::string, bool> meta_overrides;                         // e.g. {"use_camera": true}
   std::function<void(std::size_t done, std::size_t total)> progress;  // called once per frame
   MatchSink on_matches;  // a config with a single tracker only (no per_class entries)
+  unsigned threads = 0;  // track_file's worker threads: 0 = one per core, 1 = the frame loop alone
 };
 
 struct TrackRunStats {
@@ -58,6 +60,8 @@ class FrameTracker {
   std::span<const MatchRecord> last_matches() const;
   std::uint64_t boxes_dropped_over_limit() const { return boxes_dropped_; }
   std::size_t samples_over_limit() const { return samples_over_limit_; }
+  // The ids each tracker has issued so far (Tracker::ids_issued), in tracker order.
+  std::vector<std::uint64_t> ids_issued() const;
 
  private:
   std::vector<std::unique_ptr<Tracker>> trackers_;
@@ -69,6 +73,10 @@ class FrameTracker {
   std::size_t samples_over_limit_ = 0;
 };
 
+// The ids a FrameTracker of offsets.size() trackers wrote, as a FrameTracker that had issued `offsets`
+// ids per tracker before writes them: how a scene tracked on its own gets the ids of one run through all.
+void shift_ids(std::span<TrackOutput> boxes, std::span<const std::uint64_t> offsets);
+
 // The per-frame loop: resets at scene starts, computes the lag, steps the FrameTracker and hands the
 // boxes to the sink. Frames are pushed in order.
 class FrameLoop {
@@ -76,6 +84,7 @@ class FrameLoop {
   FrameLoop(const TrackerConfig& config, FrameSink sink, MatchSink matches = {});
   void process(const io::Frame& frame, std::span<const Box> detections, bool found);
   TrackRunStats stats() const;
+  const FrameTracker& tracker() const { return tracker_; }
 
  private:
   FrameTracker tracker_;
@@ -103,10 +112,18 @@ FrameReadResult read_frames_in_order(const std::filesystem::path& detections,
                                      const std::vector<io::Frame>& frames, const FrameReadOptions& options,
                                      const FrameConsumer& consume);
 
-// The whole `track` command: reads DETECTIONS, writes OUTPUT atomically.
-TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::path& detections,
-                         const std::vector<io::Frame>& frames, const std::filesystem::path& output,
-                         const TrackRunOptions& options = {});
+// The same reading on the calling thread alone, unparsed: `consume` gets each frame's sample (null when
+// absent) and its raw text (followed by io::SampleParser::padding() readable bytes; valid during the call),
+// in frame order, for a SampleParser to parse anywhere.
+struct FrameScanOptions {
+  bool ignore_extra_samples = false;
+  io::SubmissionReaderOptions reader;
+};
+using FrameTextConsumer =
+    std::function<void(std::size_t frame_index, const io::SampleSlice* sample, std::string_view text)>;
+FrameReadResult scan_frames_in_order(const std::filesystem::path& detections,
+                                     const std::vector<io::Frame>& frames, const FrameScanOptions& options,
+                                     const FrameTextConsumer& consume);
 
 // The same with the output going to `sink`; `meta_json` receives the output meta block (output_meta_json).
 TrackRunStats track_detections(const TrackerConfig& config, const std::filesystem::path& detections,

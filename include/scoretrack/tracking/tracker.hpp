@@ -1,5 +1,6 @@
 #pragma once
 // What the frame loop steps: one tracker per split_by_class entry, chosen by the config's "tracker" key.
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
@@ -31,6 +32,9 @@ class Tracker {
   virtual const std::vector<TrackOutput>& step(std::span<const Box> detections, double lag) = 0;
   // The matches of the last step in the reference order (by detection); empty where not recorded.
   virtual std::span<const MatchRecord> last_matches() const { return {}; }
+  // How many ids this tracker has given out (its ids are 1 to this, in order): a run split into parts
+  // shifts each part's ids by the counts of the parts before it.
+  virtual std::uint64_t ids_issued() const = 0;
 };
 
 // The point tracker ("tracker": "point", the presets) or the Kalman tracker ("tracker": "kalman").

@@ -34,6 +34,7 @@ class KalmanTracker final : public Tracker {
  public:
   explicit KalmanTracker(TrackerConfig config);
   void reset() override { tracks_.clear(); }
+  std::uint64_t ids_issued() const override { return next_id_; }
   const std::vector<TrackOutput>& step(std::span<const Box> detections, double lag) override;
   const std::vector<KalmanTracklet>& tracklets() const { return tracks_; }
 
