@@ -32,6 +32,7 @@ struct TrackArgs {
   bool sort_by_score = false, ignore_extra = false, dump_config = false;
   std::string fuse;            // camera tracklets for the fusion stage
   std::string training_pairs;  // CBMOT's train_data_2input.json to write
+  unsigned threads = 0;
   FusionFlags fusion;
 };
 
@@ -140,6 +141,7 @@ void run_track(const TrackArgs& a) {
 
   tracking::TrackRunOptions options;
   options.ignore_extra_samples = a.ignore_extra;
+  options.threads = a.threads;
   options.meta_overrides = meta_overrides(a.meta);
   Progress progress("tracking");
   options.progress = [&](std::size_t done, std::size_t total) { progress.update(done, total); };
@@ -217,6 +219,11 @@ void add_track_command(CLI::App& app) {
   cmd->add_option(
       "--write-training-pairs", args->training_pairs,
       "Also write CBMOT's training pairs of the learned update (train_data_2input.json; needs --dataroot)");
+  auto* threads =
+      cmd->add_option("--threads", args->threads,
+                      "Scenes tracked at once (0 = one per core); the output does not depend on it");
+  // Fusion and the training pairs follow the frames one by one.
+  threads->excludes("--fuse")->excludes("--write-training-pairs");
   args->fusion.add_to(cmd);
   cmd->callback([args] { run_track(*args); });
 }

@@ -58,3 +58,14 @@ wall_seconds() {
 cpu_seconds() { awk -F': ' '/User time|System time/ { s += $2 } END { print s }' "$1"; }
 peak_rss_kb() { awk -F': ' '/Maximum resident set size/ { print $2 }' "$1"; }
 load_average() { cut -d' ' -f1-3 /proc/loadavg; }
+
+# bench_data_cbmot_shaped [DIR]: sets $data to a val-scale set shaped like CenterPoint's val output as
+# CBMOT reads it (150 scenes x 40 samples, 211 boxes per sample), generating it once.
+bench_data_cbmot_shaped() {
+  data=${1:-${SCORETRACK_BENCH_DATA211:-/tmp/scoretrack-bench-val211}}
+  if [[ ! -f $data/detections.json || ! -d $data/v1.0-trainval ]]; then
+    echo "generating the 211-box val-scale set in $data ..."
+    mkdir -p "$data"
+    "$bin" -q simulate --out "$data" --scenes 150 --seed 1 --boxes-per-sample 211 --split val
+  fi
+}

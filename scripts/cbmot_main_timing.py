@@ -6,7 +6,8 @@ Usage: cbmot_main_timing.py CBMOT_DIR DETECTIONS FRAMES_META WORK_DIR [main.py o
 main() reads WORK_DIR/frames_meta.json and WORK_DIR/annotations.json (the ground truth it uses only with
 --Lidar_traindata); this script puts the given frame list there and an empty ground truth. main.py imports
 the nuScenes devkit and tracker.py imports filterpy at module level without the point tracker using either;
-when they are not installed, empty stand-in modules take their place.
+when they are not installed, empty stand-in modules take their place (torch too: only --score_update nn uses
+it). CBMOT needs numpy and scipy (Debian: python3-numpy, python3-scipy).
 """
 import importlib.util
 import json
@@ -43,6 +44,7 @@ def main():
     stand_in("nuscenes", NuScenes=None)
     stand_in("nuscenes.utils.splits", val=[], test=[])
     stand_in("filterpy.kalman", KalmanFilter=None)
+    stand_in("torch")  # only --score_update nn uses it
     sys.path.insert(0, cbmot_dir)
     sys.path.insert(0, os.path.join(cbmot_dir, "learning_score_update_function"))
     import main as cbmot_main  # noqa: E402  (CBMOT's main.py)

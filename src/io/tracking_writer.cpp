@@ -80,6 +80,14 @@ void TrackingWriter::write_formatted(std::string text) {
   changed_.notify_all();
 }
 
+std::string TrackingWriter::spare_buffer() {
+  std::lock_guard lock(mutex_);
+  if (spare_.empty()) return {};
+  std::string s = std::move(spare_.back());
+  spare_.pop_back();
+  return s;
+}
+
 void TrackingWriter::append_sample(JsonWriter& json, std::string_view token,
                                    std::span<const TrackedBox> boxes, bool first) {
   if (!first) json.raw(',');
@@ -109,6 +117,7 @@ void TrackingWriter::run() {
         json.flush();
         file_.write(s.formatted);
         lock.lock();
+        if (spare_.size() < max_queued_ + 4) spare_.push_back(std::move(s.formatted));
       } else {
         append_sample(json, s.token, s.boxes, first_sample);
         lock.lock();

@@ -19,6 +19,7 @@ namespace scoretrack::tracking {
 namespace {
 
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+constexpr std::size_t kSceneTextBlock = 16u << 20;
 
 struct FrameText {
   std::size_t start = 0;  // in SceneJob::text
@@ -57,6 +58,8 @@ class SceneBoard {
     bytes_ += bytes;
     return true;
   }
+
+  std::string spare_buffer() { return writer_.spare_buffer(); }
 
   std::size_t failed_scene() const {
     std::lock_guard lock(mutex_);
@@ -199,8 +202,16 @@ class SceneWorker {
     }
     const std::vector<std::uint64_t> offsets = board_.publish_ids(job.index, loop.tracker().ids_issued());
     shift_ids(boxes, offsets);
+    // One block for the whole scene, normally: the text is the writer's buffer itself.
     std::string text;
-    io::JsonWriter json([&](std::string_view block) { text.append(block); }, 1u << 18);
+    io::JsonWriter json(
+        [&](std::string& block) {
+          if (text.empty())
+            text.swap(block);
+          else
+            text.append(block);
+        },
+        kSceneTextBlock, board_.spare_buffer());
     std::size_t begin = 0;
     for (std::size_t i = 0; i < ends.size(); ++i) {
       io::TrackingWriter::append_sample(json, frames_[job.first_frame + i].token,
@@ -265,6 +276,7 @@ TrackRunStats track_file_by_scenes(const TrackerConfig& config, const std::files
   io::TrackingWriter writer(output, 2);
   SceneBoard board(writer, 2 * workers + 2, limits.max_bytes_in_flight);
   BoundedQueue<SceneJob> jobs(workers + 1);
+  BoundedQueue<std::vector<char>> free_text(2 * workers + 4);  // scene buffers, reused
   std::vector<std::thread> pool;
   pool.reserve(workers);
   for (unsigned w = 0; w < workers; ++w) {
@@ -282,6 +294,7 @@ TrackRunStats track_file_by_scenes(const TrackerConfig& config, const std::files
         } catch (...) {
           board.fail(job->index, std::current_exception());
         }
+        free_text.try_push(std::move(job->text));
       }
     });
   }
@@ -302,6 +315,8 @@ TrackRunStats track_file_by_scenes(const TrackerConfig& config, const std::files
     job.index = scenes++;
     if (!board.admit(job.text.size()) || !jobs.push(std::move(job))) throw ScanStopped{};
     job = SceneJob{};
+    job.text = free_text.try_pop().value_or(std::vector<char>{});
+    job.text.clear();
   };
   std::exception_ptr scan_error;
   std::size_t scan_scene = kNone;

@@ -16,7 +16,11 @@ class JsonWriter {
   // BackgroundWriter does); callables taking std::string_view work too.
   using Sink = std::function<void(std::string&)>;
 
-  explicit JsonWriter(Sink sink, std::size_t block = 1 << 20) : sink_(std::move(sink)), block_(block) {
+  explicit JsonWriter(Sink sink, std::size_t block = 1 << 20) : JsonWriter(std::move(sink), block, {}) {}
+  // Writing into `buffer` (cleared; its memory reused: fresh memory is costly to touch).
+  JsonWriter(Sink sink, std::size_t block, std::string buffer)
+      : sink_(std::move(sink)), block_(block), buf_(std::move(buffer)) {
+    buf_.clear();
     buf_.reserve(block_ + 4096);
   }
   JsonWriter(const JsonWriter&) = delete;

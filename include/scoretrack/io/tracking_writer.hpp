@@ -31,6 +31,8 @@ class TrackingWriter {
   void write_sample(std::string_view token, std::span<const TrackedBox> boxes);
   // Queues samples formatted elsewhere with append_sample (e.g. by several threads), in file order.
   void write_formatted(std::string text);
+  // The memory of a written write_formatted text, for the next one (empty if none is spare).
+  std::string spare_buffer();
   // One sample as the writer formats it; `first`: the file's first sample (no comma before it).
   static void append_sample(JsonWriter& json, std::string_view token, std::span<const TrackedBox> boxes,
                             bool first);
@@ -51,6 +53,7 @@ class TrackingWriter {
   std::condition_variable changed_;
   std::deque<Sample> queue_;
   std::vector<Sample> free_;
+  std::vector<std::string> spare_;
   bool done_ = false;
   bool abort_ = false;
   std::string meta_;
