@@ -20,9 +20,9 @@ struct SweepInputRequest {
   std::filesystem::path dataroot;
   std::string version = "v1.0-trainval";
   std::string split = "val";
-  std::vector<std::string> scenes;    // instead of the split's scenes, when not empty (as eval --scenes)
-  std::filesystem::path eval_config;  // empty = tracking_nips_2019
-  std::filesystem::path camera;       // second source for configs with a fusion stage (optional)
+  std::vector<std::string> scenes = {};  // instead of the split's scenes, when not empty (as eval --scenes)
+  std::filesystem::path eval_config;     // empty = tracking_nips_2019
+  std::filesystem::path camera;          // second source for configs with a fusion stage (optional)
   eval::GtCacheOptions gt_cache = {};
   // Called with the ground truth before the (much larger) detections are read, e.g. to check memory.
   std::function<void(const eval::GroundTruth&)> on_ground_truth = nullptr;
