@@ -63,7 +63,7 @@ for ((r = 1; r <= runs; r++)); do
   for preset in cbmot-score scoretrack; do
     for threads in 0 1; do
       measure "track $preset --threads $threads" "$bin" -q track --detections "$det" \
-        --frames "$data/frames_meta.json" --config "$preset" --threads "$threads" --output "$work/tracks.json"
+        --frames "$data/frames_meta.json" --config "$root/configs/$preset.json" --threads "$threads" --output "$work/tracks.json"
       out_bytes=$(stat -c %s "$work/tracks.json")
     done
   done
