@@ -69,8 +69,8 @@ void run_eval(const EvalArgs& a) {
     cache.min_table_bytes = 0;  // asked for explicitly: every database is cached
   }
   const auto prepared = eval::prepare_evaluation(
-      req, cfg, [&] { return eval::read_tracking_submission(a.results, options.threads); }, a.results,
-      options.threads, !a.events.empty(), &cache);
+      req, cfg, [&] { return eval::read_tracking_submission(a.results, options.threads, !a.events.empty()); },
+      a.results, options.threads, !a.events.empty(), &cache);
   const auto output = eval::run_evaluation(prepared, cfg, options, a.per_scene);
 
   std::optional<eval::ExtraMetrics> extra;

@@ -101,7 +101,7 @@ void run_render(const RenderArgs& a) {
       throw ConfigError(concat("--class ", excerpt(a.cls), ": not evaluated (split ", excerpt(a.split),
                                " has no ground truth of it)"));
   }
-  const eval::TrackingResults results = eval::load_tracking_results(a.results, gt, cfg);
+  const eval::TrackingResults results = eval::load_tracking_results(a.results, gt, cfg, true);
   const auto scenes = eval::build_scene_tracks(gt, results, cfg, nullptr, nullptr, a.threads, true);
   eval::EvalOptions options;
   options.threads = a.threads;

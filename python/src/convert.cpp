@@ -216,9 +216,12 @@ eval::TrackingResults tracking_results(py::handle submission, const std::string&
       }
       eval::TrackBox& b = boxes.emplace_back();
       read_numbers(get("translation"), b.translation, "translation", fail);
-      read_numbers(get("size"), b.size, "size", fail);
-      read_numbers(get("rotation"), b.rotation, "rotation", fail);
-      read_numbers(get("velocity"), b.velocity, "velocity", fail, true);  // the devkit allows NaN there
+      Vec3 size;  // checked, not kept (eval::TrackBox)
+      Quat rotation;
+      Vec2 velocity;
+      read_numbers(get("size"), size, "size", fail);
+      read_numbers(get("rotation"), rotation, "rotation", fail);
+      read_numbers(get("velocity"), velocity, "velocity", fail, true);  // the devkit allows NaN there
       b.name = read_class(get("tracking_name"), "tracking_name", true, fail);
       if (const py::handle s = get("tracking_score")) {
         const auto score = number(s);

@@ -272,8 +272,16 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
     }
     const auto it = results.samples.find(s.token);
     const auto& preds = it == results.samples.end() ? kNoBoxes : it->second;
+    const std::vector<BoxShape>* shapes = nullptr;
+    if (event_details && !preds.empty()) {
+      const auto sh = results.shapes.find(s.token);
+      if (sh == results.shapes.end() || sh->second.size() != preds.size())
+        throw Error("scene pictures and events need the results read with their shapes");
+      shapes = &sh->second;
+    }
     pframes[f].reserve(preds.size());
-    for (const TrackBox& b : preds) {
+    for (std::size_t i = 0; i < preds.size(); ++i) {
+      const TrackBox& b = preds[i];
       ++pc.total;
       if (!in_range(b.translation, s.ego_translation, b.name, cfg)) continue;
       ++pc.after_range;
@@ -282,7 +290,7 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
       if (in_any_rack(b.translation, b.name, s.racks)) continue;
       ++pc.after_racks;
       pframes[f].push_back({b.translation[0], b.translation[1], b.score, pred_ids.id(b.tracking_id), b.name});
-      if (event_details) pshapes[f].push_back({b.size, b.rotation});
+      if (shapes) pshapes[f].push_back({(*shapes)[i].size, (*shapes)[i].rotation});
     }
   }
   // Track scores: numpy mean of each id's surviving boxes in the scene (regardless of class).

@@ -31,9 +31,8 @@ void check_box(const TrackBox& b, const std::string& source, const std::string& 
     throw InputError(source, place(),
                      "tracking_name '" + std::string(class_name(b.name)) + "' is not a tracking class");
   }
+  // (Sizes and rotations, not kept, were checked finite by the readers.)
   if (!all_finite(b.translation)) throw InputError(source, place(), "translation must be 3 finite numbers");
-  if (!all_finite(b.size)) throw InputError(source, place(), "size must be 3 finite numbers");
-  if (!all_finite(b.rotation)) throw InputError(source, place(), "rotation must be 4 finite numbers");
   if (!std::isfinite(b.score)) throw InputError(source, place(), "tracking_score must be a finite number");
 }
 
@@ -90,7 +89,11 @@ struct TextBatch {
   std::vector<std::size_t> starts;  // of each sample's text in `text`
 };
 
-using SampleBoxes = std::pair<std::string, std::vector<TrackBox>>;
+struct SampleBoxes {
+  std::string token;
+  std::vector<TrackBox> boxes;
+  std::vector<BoxShape> shapes;
+};
 
 struct ParsedBatch {
   std::size_t index = 0;
@@ -105,14 +108,18 @@ std::vector<TrackBox> to_track_boxes(std::span<const io::SubmissionBox> boxes) {
   out.reserve(boxes.size());
   for (const auto& b : boxes) {
     out.push_back(TrackBox{.translation = b.translation,
-                           .size = b.size,
-                           .rotation = b.rotation,
-                           .velocity = b.velocity,
                            .tracking_id = std::string(b.tracking_id),
-                           .name = b.name,
                            .score = b.score,
-                           .num_pts = b.num_pts});
+                           .num_pts = b.num_pts,
+                           .name = b.name});
   }
+  return out;
+}
+
+std::vector<BoxShape> to_shapes(std::span<const io::SubmissionBox> boxes) {
+  std::vector<BoxShape> out;
+  out.reserve(boxes.size());
+  for (const auto& b : boxes) out.push_back(BoxShape{.size = b.size, .rotation = b.rotation});
   return out;
 }
 
@@ -120,7 +127,8 @@ constexpr std::size_t kBatchBytes = 1u << 20;  // small enough to stay in cache 
 
 }  // namespace
 
-TrackingResults read_tracking_submission(const std::filesystem::path& path, unsigned threads) {
+TrackingResults read_tracking_submission(const std::filesystem::path& path, unsigned threads,
+                                         bool with_shapes) {
   // The scan (this thread) cuts the file into batches of whole samples in one sequential read; workers
   // parse them with their own parsers. Errors come out as from a serial read: a structural error of the
   // scan first, then a missing "meta", then the first bad sample in file order.
@@ -148,7 +156,8 @@ TrackingResults read_tracking_submission(const std::filesystem::path& path, unsi
               const auto& slice = batch->samples[i];
               const auto boxes = parser.parse(batch->text.data() + batch->starts[i],
                                               static_cast<std::size_t>(slice.length), slice);
-              out.samples.emplace_back(slice.token, to_track_boxes(boxes));
+              out.samples.push_back({slice.token, to_track_boxes(boxes),
+                                     with_shapes ? to_shapes(boxes) : std::vector<BoxShape>{}});
             }
           } catch (const InputError&) {
             out.error = std::current_exception();
@@ -214,14 +223,19 @@ TrackingResults read_tracking_submission(const std::filesystem::path& path, unsi
   TrackingResults results;
   results.meta_json = *reader->meta_json();
   results.samples.reserve(reader->samples().size());
-  for (auto& b : ordered)
-    for (auto& [token, boxes] : b.samples) results.samples[token] = std::move(boxes);
+  if (with_shapes) results.shapes.reserve(reader->samples().size());
+  for (auto& b : ordered) {
+    for (auto& s : b.samples) {
+      if (with_shapes) results.shapes[s.token] = std::move(s.shapes);
+      results.samples[std::move(s.token)] = std::move(s.boxes);
+    }
+  }
   return results;
 }
 
 TrackingResults load_tracking_results(const std::filesystem::path& path, const GroundTruth& gt,
-                                      const EvalConfig& cfg) {
-  TrackingResults results = read_tracking_submission(path);
+                                      const EvalConfig& cfg, bool with_shapes) {
+  TrackingResults results = read_tracking_submission(path, 0, with_shapes);
   validate_tracking_results(results, gt, cfg, path.string());
   return results;
 }

@@ -22,9 +22,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 void append_track_box(std::vector<eval::TrackBox>& out, const TrackedBox& t, const std::string& id_prefix) {
   eval::TrackBox& b = out.emplace_back();
   b.translation = t.box.translation;
-  b.size = t.box.size;
-  b.rotation = t.box.rotation;
-  b.velocity = t.box.velocity;
   char digits[24];
   const auto end = std::to_chars(digits, digits + sizeof digits, t.id).ptr;
   b.tracking_id.reserve(id_prefix.size() + static_cast<std::size_t>(end - digits));

@@ -49,11 +49,11 @@ struct Scene {
   void add_pred(int f, double x, double y, Vec3 size, double yaw, const std::string& id, double score) {
     TrackBox b;
     b.translation = {x, y, 0.0};
-    b.size = size;
-    b.rotation = yaw_quat(yaw);
     b.tracking_id = id;
     b.score = score;
-    results.samples["sample-" + std::to_string(f)].push_back(b);
+    const std::string token = "sample-" + std::to_string(f);
+    results.samples[token].push_back(b);
+    results.shapes[token].push_back({size, yaw_quat(yaw)});
   }
   json events() {
     const EvalConfig cfg = default_eval_config();

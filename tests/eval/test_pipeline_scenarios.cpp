@@ -41,7 +41,6 @@ struct Scenario {
                 ObjectClass c = ObjectClass::car, double z = 0.0, int num_pts = -1) {
     TrackBox b;
     b.translation = {x, y, z};
-    b.size = {1, 1, 1};
     b.tracking_id = id;
     b.name = c;
     b.score = score;

@@ -63,7 +63,7 @@ bool same_double(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-TEST(TrackingSubmissionRead, EqualsASerialReadForAnyThreadCount) {
+TEST(TrackingSubmissionRead, EqualsASerialReadForAnyThreadCountWithAndWithoutShapes) {
   TempDir dir;
   const auto path = write(dir, "sub.json", submission_text(160));
   io::SubmissionReaderOptions opts;
@@ -75,25 +75,30 @@ TEST(TrackingSubmissionRead, EqualsASerialReadForAnyThreadCount) {
   io::SubmissionReader serial(path, opts);
   ASSERT_EQ(serial.samples().size(), 160u);
   for (const unsigned threads : {1u, 2u, 5u}) {
-    const TrackingResults r = read_tracking_submission(path, threads);
-    EXPECT_EQ(r.meta_json, R"({"use_lidar":true})");
-    ASSERT_EQ(r.samples.size(), 160u);
-    for (const auto& slice : serial.samples()) {
-      const auto boxes = serial.read(slice);
-      const auto it = r.samples.find(slice.token);
-      ASSERT_NE(it, r.samples.end()) << slice.token;
-      ASSERT_EQ(it->second.size(), boxes.size());
-      for (std::size_t i = 0; i < boxes.size(); ++i) {
-        const auto& a = boxes[i];
-        const auto& b = it->second[i];
-        for (int k = 0; k < 3; ++k) EXPECT_TRUE(same_double(a.translation[k], b.translation[k]));
-        for (int k = 0; k < 3; ++k) EXPECT_TRUE(same_double(a.size[k], b.size[k]));
-        for (int k = 0; k < 4; ++k) EXPECT_TRUE(same_double(a.rotation[k], b.rotation[k]));
-        for (int k = 0; k < 2; ++k) EXPECT_TRUE(same_double(a.velocity[k], b.velocity[k]));
-        EXPECT_EQ(b.tracking_id, std::string(a.tracking_id));
-        EXPECT_EQ(b.name, a.name);
-        EXPECT_TRUE(same_double(a.score, b.score));
-        EXPECT_EQ(b.num_pts, a.num_pts);
+    for (const bool with_shapes : {false, true}) {
+      const TrackingResults r = read_tracking_submission(path, threads, with_shapes);
+      EXPECT_EQ(r.shapes.size(), with_shapes ? 160u : 0u);
+      EXPECT_EQ(r.meta_json, R"({"use_lidar":true})");
+      ASSERT_EQ(r.samples.size(), 160u);
+      for (const auto& slice : serial.samples()) {
+        const auto boxes = serial.read(slice);
+        const auto it = r.samples.find(slice.token);
+        ASSERT_NE(it, r.samples.end()) << slice.token;
+        ASSERT_EQ(it->second.size(), boxes.size());
+        for (std::size_t i = 0; i < boxes.size(); ++i) {
+          const auto& a = boxes[i];
+          const auto& b = it->second[i];
+          for (int k = 0; k < 3; ++k) EXPECT_TRUE(same_double(a.translation[k], b.translation[k]));
+          if (with_shapes) {
+            const BoxShape& s = r.shapes.at(slice.token).at(i);
+            for (int k = 0; k < 3; ++k) EXPECT_TRUE(same_double(a.size[k], s.size[k]));
+            for (int k = 0; k < 4; ++k) EXPECT_TRUE(same_double(a.rotation[k], s.rotation[k]));
+          }
+          EXPECT_EQ(b.tracking_id, std::string(a.tracking_id));
+          EXPECT_EQ(b.name, a.name);
+          EXPECT_TRUE(same_double(a.score, b.score));
+          EXPECT_EQ(b.num_pts, a.num_pts);
+        }
       }
     }
   }

@@ -12,19 +12,26 @@
 
 namespace scoretrack::eval {
 
+// What the metrics read of a submitted box. Sizes, rotations and velocities are checked when read but not
+// kept: no tracking metric uses them, and a submission holds millions of boxes (BoxShape: on request).
 struct TrackBox {
   Vec3 translation{};
-  Vec3 size{};
-  Quat rotation{1.0, 0.0, 0.0, 0.0};
-  Vec2 velocity{};
   std::string tracking_id;
-  ObjectClass name = ObjectClass::car;
   double score = -1.0;  // the devkit's default for a missing tracking_score
   int num_pts = -1;     // -1 = not given; 0 removes the box (zero-point filter)
+  ObjectClass name = ObjectClass::car;
+};
+
+// A box's footprint, for the events file and the scene pictures.
+struct BoxShape {
+  Vec3 size{};
+  Quat rotation{1.0, 0.0, 0.0, 0.0};
 };
 
 struct TrackingResults {
   std::unordered_map<std::string, std::vector<TrackBox>> samples;
+  // Per sample, the shapes of its boxes in the same order; only when read with shapes.
+  std::unordered_map<std::string, std::vector<BoxShape>> shapes;
   std::string meta_json = "{}";  // the submission's "meta" object, raw JSON text, copied to the summary
 };
 
@@ -37,12 +44,13 @@ void validate_tracking_results(const TrackingResults& results, const GroundTruth
 
 // Reads a tracking submission with io::SubmissionReader (streaming, per sample) and validates it.
 TrackingResults load_tracking_results(const std::filesystem::path& path, const GroundTruth& gt,
-                                      const EvalConfig& cfg);
+                                      const EvalConfig& cfg, bool with_shapes = false);
 
 // Reads every sample of a submission without the split checks (so that it can run while the ground
 // truth loads); validate_tracking_results must follow. Checks the per-box fields and "meta". One
 // sequential read of the file; the samples are parsed on `threads` threads (0 = all cores) besides the
-// reading one.
-TrackingResults read_tracking_submission(const std::filesystem::path& path, unsigned threads = 0);
+// reading one. `with_shapes` also keeps the boxes' sizes and rotations (TrackingResults::shapes).
+TrackingResults read_tracking_submission(const std::filesystem::path& path, unsigned threads = 0,
+                                         bool with_shapes = false);
 
 }  // namespace scoretrack::eval
