@@ -179,6 +179,8 @@ TEST(TrackCommand, ContradictoryOrIgnoredOptionsAreRefusedWithExitCode2) {
       {s.args("centerpoint", out) + " --no-such-flag", "no-such-flag"},
       {s.args("centerpoint", (s.dir.path() / "missing" / "t.json").string()), "does not exist"},
       {s.args("centerpoint", s.dir.path().string()), "is a directory"},
+      {s.args("centerpoint", out) + " --threads 2 --fuse " + s.detections.string(), "excludes"},
+      {s.args("centerpoint", out) + " --threads 2 --write-training-pairs " + out + ".pairs", "excludes"},
       {"track --dataroot " + s.dir.path().string() + " --split val --scenes a --detections " +
            s.detections.string() + " --output " + out,
        "either --split or --scenes"},
@@ -188,6 +190,18 @@ TEST(TrackCommand, ContradictoryOrIgnoredOptionsAreRefusedWithExitCode2) {
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find(expected), std::string::npos) << args << "\n" << r.output;
     EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  }
+}
+
+TEST(TrackCommand, TheOutputDoesNotDependOnTheThreads) {
+  Sequence s;
+  std::string first;
+  for (const char* threads : {"0", "1", "2", "5"}) {
+    const auto out = (s.dir.path() / (std::string("t") + threads + ".json")).string();
+    const CommandResult r = run(s.args("cbmot-score", out) + " --threads " + threads);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    if (first.empty()) first = read_file(out);
+    EXPECT_EQ(read_file(out), first) << "--threads " << threads;
   }
 }
 
