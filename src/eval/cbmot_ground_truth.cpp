@@ -11,7 +11,7 @@ namespace scoretrack::eval {
 namespace {
 
 template <typename Fn>
-void for_each_record(const std::filesystem::path& path, Fn&& fn) {
+void for_each_cbmot_record(const std::filesystem::path& path, Fn&& fn) {
   TableStream ts(path);
   ts.for_each([&](simdjson::ondemand::object& o, std::size_t i) {
     RecordReader r(o, ts.path(), i);
@@ -46,12 +46,12 @@ std::unordered_map<std::string, std::vector<CbmotGtBox>> load_cbmot_training_gro
   std::unordered_map<std::string, std::vector<CbmotGtBox>> out;
   for (const auto& t : sample_tokens) out[t];
   std::unordered_map<std::string, std::optional<ObjectClass>> category_class;
-  for_each_record(table("category"), [&](RecordReader& r) {
+  for_each_cbmot_record(table("category"), [&](RecordReader& r) {
     const std::string token(r.string("token"));
     category_class[token] = cbmot_training_class(r.string("name"));
   });
   std::unordered_map<std::string, std::optional<ObjectClass>> instance_class;
-  for_each_record(table("instance"), [&](RecordReader& r) {
+  for_each_cbmot_record(table("instance"), [&](RecordReader& r) {
     const std::string token(r.string("token"));
     const std::string cat(r.string("category_token"));
     const auto it = category_class.find(cat);
@@ -59,7 +59,7 @@ std::unordered_map<std::string, std::vector<CbmotGtBox>> load_cbmot_training_gro
     instance_class[token] = it->second;
   });
   std::string sample;
-  for_each_record(table("sample_annotation"), [&](RecordReader& r) {
+  for_each_cbmot_record(table("sample_annotation"), [&](RecordReader& r) {
     sample.assign(r.string("sample_token"));
     const auto s = out.find(sample);
     if (s == out.end()) return;

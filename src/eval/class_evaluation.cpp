@@ -7,13 +7,12 @@
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/nan.hpp"
 #include "scoretrack/eval/center_distance.hpp"
 #include "scoretrack/eval/numpy_compat.hpp"
 
 namespace scoretrack::eval {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Event history of one GT id, folded as the events arrive (frame ids increase).
 struct IdHistory {

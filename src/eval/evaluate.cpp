@@ -11,12 +11,11 @@
 #include <thread>
 
 #include "parallel_for.hpp"
+#include "scoretrack/core/nan.hpp"
 #include "scoretrack/eval/numpy_compat.hpp"
 
 namespace scoretrack::eval {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // MOT_METRIC_MAP order of the label metrics taken at the best threshold.
 constexpr std::array<Metric, 15> kLabelMetrics = {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/nan.hpp"
 #include "scoretrack/eval/center_distance.hpp"
 #include "scoretrack/eval/extra_metrics.hpp"
 #include "scoretrack/eval/mot_accumulator.hpp"
@@ -12,8 +13,6 @@
 
 namespace scoretrack::eval {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void append_xy(std::string& out, double x, double y) {
   out.push_back('[');

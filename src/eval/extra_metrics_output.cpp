@@ -5,15 +5,15 @@
 #include <cstdio>
 #include <limits>
 
+#include "scoretrack/core/nan.hpp"
 #include "scoretrack/eval/python_json.hpp"
 
 namespace scoretrack::eval {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kFirstCount = 11;  // idtp, idfp, idfn are counts
 
-void append_key(std::string& out, std::string_view key, int level, bool first) {
+void append_extra_key(std::string& out, std::string_view key, int level, bool first) {
   if (!first) out.push_back(',');
   append_newline_indent(out, level);
   append_json_string(out, key);
@@ -31,10 +31,10 @@ template <typename ClassArray>
 void append_label_metrics(std::string& out, const ClassArray& classes, int level) {
   out.push_back('{');
   for (std::size_t k = 0; k < kExtraMetricNames.size(); ++k) {
-    append_key(out, kExtraMetricNames[k], level + 1, k == 0);
+    append_extra_key(out, kExtraMetricNames[k], level + 1, k == 0);
     out.push_back('{');
     for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
-      append_key(out, kClassNames[c], level + 2, c == 0);
+      append_extra_key(out, kClassNames[c], level + 2, c == 0);
       const auto& e = classes[c];
       append_number(out, e.evaluated ? extra_metric_value(e.hota, e.identity, k) : kNaN, k >= kFirstCount);
     }
@@ -47,7 +47,7 @@ void append_label_metrics(std::string& out, const ClassArray& classes, int level
 
 void append_means(std::string& out, const HotaResult& hota, const IdentityResult& identity, int level) {
   for (std::size_t k = 0; k < kExtraMetricNames.size(); ++k) {
-    append_key(out, kExtraMetricNames[k], level, false);
+    append_extra_key(out, kExtraMetricNames[k], level, false);
     append_number(out, extra_metric_value(hota, identity, k), k >= kFirstCount);
   }
 }
@@ -119,17 +119,17 @@ double extra_metric_value(const HotaResult& h, const IdentityResult& id, std::si
 
 void append_extra_metrics_json(std::string& out, const ExtraMetrics& m, int level) {
   out.push_back('{');
-  append_key(out, "definition", level + 1, true);
+  append_extra_key(out, "definition", level + 1, true);
   append_json_string(out,
                      "TrackEval HOTA (means over alpha) and Identity (alpha 0.5); similarity max(0, 1 - d / "
                      "dist_th_tp) on the devkit's boxes; per class at its best-MOTA score threshold; each "
                      "scene a sequence; means over the classes with GT");
-  append_key(out, "label_metrics", level + 1, false);
+  append_extra_key(out, "label_metrics", level + 1, false);
   append_label_metrics(out, m.classes, level + 1);
-  append_key(out, "score_threshold", level + 1, false);
+  append_extra_key(out, "score_threshold", level + 1, false);
   out.push_back('{');
   for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
-    append_key(out, kClassNames[c], level + 2, c == 0);
+    append_extra_key(out, kClassNames[c], level + 2, c == 0);
     const auto& e = m.classes[c];
     // null: no threshold, every prediction of the class counts.
     if (!e.evaluated)
@@ -142,23 +142,23 @@ void append_extra_metrics_json(std::string& out, const ExtraMetrics& m, int leve
   append_newline_indent(out, level + 1);
   out.push_back('}');
   append_means(out, m.hota_mean, m.identity_mean, level + 1);
-  append_key(out, "per_alpha", level + 1, false);
+  append_extra_key(out, "per_alpha", level + 1, false);
   out.push_back('{');
-  append_key(out, "alpha", level + 2, true);
+  append_extra_key(out, "alpha", level + 2, true);
   append_array(out, hota_alphas());
   const std::pair<std::string_view, HotaArray HotaResult::*> arrays[] = {{"hota", &HotaResult::hota},
                                                                          {"deta", &HotaResult::det_a},
                                                                          {"assa", &HotaResult::ass_a},
                                                                          {"loca", &HotaResult::loc_a}};
   for (const auto& [name, field] : arrays) {
-    append_key(out, name, level + 2, false);
+    append_extra_key(out, name, level + 2, false);
     out.push_back('{');
     for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
       if (!m.classes[c].evaluated) continue;
-      append_key(out, kClassNames[c], level + 3, out.back() == '{');
+      append_extra_key(out, kClassNames[c], level + 3, out.back() == '{');
       append_array(out, m.classes[c].hota.*field);
     }
-    append_key(out, "mean", level + 3, out.back() == '{');
+    append_extra_key(out, "mean", level + 3, out.back() == '{');
     append_array(out, m.hota_mean.*field);
     append_newline_indent(out, level + 2);
     out.push_back('}');
@@ -171,7 +171,7 @@ void append_extra_metrics_json(std::string& out, const ExtraMetrics& m, int leve
 
 void append_extra_scene_json(std::string& out, const ExtraSceneMetrics& m, int level) {
   out.push_back('{');
-  append_key(out, "label_metrics", level + 1, true);
+  append_extra_key(out, "label_metrics", level + 1, true);
   append_label_metrics(out, m.classes, level + 1);
   append_means(out, m.hota_mean, m.identity_mean, level + 1);
   append_newline_indent(out, level);

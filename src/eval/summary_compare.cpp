@@ -10,13 +10,12 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/nan.hpp"
 #include "scoretrack/eval/eval_config.hpp"
 #include "scoretrack/eval/extra_metrics_output.hpp"
 
 namespace scoretrack::eval {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 [[noreturn]] void bad(const std::filesystem::path& file, const std::string& place, const std::string& what) {
   throw ConfigError(file.string() + (place.empty() ? "" : ": " + place) + ": " + what);

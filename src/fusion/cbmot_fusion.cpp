@@ -8,7 +8,7 @@ namespace scoretrack::fusion {
 namespace {
 
 // fusion.py 212-222 and 272-294.
-struct Scores {
+struct CbmotScores {
   const FusionConfig& config;
   double matched(const Box& b1, const Box& b2) const {
     double s1 = b1.score, s2 = b2.score;
@@ -32,7 +32,7 @@ class CbmotFusion final : public FusionMethod {
 
   void fuse(const FusionFrame& f, std::vector<FusedBox>& out) override {
     log_.next_frame();  // fusion.py 175
-    fuse_union_of_sources(f, matcher_.match(f), Scores{config_}, log_, matched_second_, out);
+    fuse_union_of_sources(f, matcher_.match(f), CbmotScores{config_}, log_, matched_second_, out);
   }
 
  private:

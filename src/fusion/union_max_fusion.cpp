@@ -11,7 +11,7 @@
 namespace scoretrack::fusion {
 namespace {
 
-struct Scores {
+struct MaxScores {
   auto matched(const Box& b1, const Box& b2) const { return std::max(b1.score, b2.score); }
   auto first(const Box& b) const { return b.score; }
   auto second(const Box& b) const { return b.score; }
@@ -25,7 +25,7 @@ class UnionMaxFusion final : public FusionMethod {
 
   void fuse(const FusionFrame& f, std::vector<FusedBox>& out) override {
     log_.next_frame();
-    fuse_union_of_sources(f, matcher_.match(f), Scores{}, log_, matched_second_, out);
+    fuse_union_of_sources(f, matcher_.match(f), MaxScores{}, log_, matched_second_, out);
   }
 
  private:

@@ -4,13 +4,9 @@
 #include <string>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/nan.hpp"
 
 namespace scoretrack::sweep {
-namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-}  // namespace
 
 std::optional<RankMetric> RankMetric::parse(std::string_view name) {
   for (std::size_t k = 0; k < eval::kNumMetrics; ++k) {

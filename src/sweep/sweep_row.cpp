@@ -5,14 +5,14 @@
 #include <limits>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/nan.hpp"
 
 namespace scoretrack::sweep {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kExtraKey = "extra_metrics";
 
-nlohmann::json number_or_null(double v) {
+nlohmann::json row_number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
 }
 
@@ -85,14 +85,14 @@ nlohmann::ordered_json extra_metrics_json(const ExtraRowMetrics& m) {
   nlohmann::ordered_json extra, labels, hota = nlohmann::ordered_json::object(),
                                         idf1 = nlohmann::ordered_json::object();
   for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
-    hota[std::string(kClassNames[c])] = number_or_null(m.class_hota[c]);
-    idf1[std::string(kClassNames[c])] = number_or_null(m.class_idf1[c]);
+    hota[std::string(kClassNames[c])] = row_number_or_null(m.class_hota[c]);
+    idf1[std::string(kClassNames[c])] = row_number_or_null(m.class_idf1[c]);
   }
   labels["hota"] = hota;
   labels["idf1"] = idf1;
   extra["label_metrics"] = labels;
   for (std::size_t k = 0; k < kNumExtraMetrics; ++k)
-    extra[std::string(eval::kExtraMetricNames[k])] = number_or_null(m.means[k]);
+    extra[std::string(eval::kExtraMetricNames[k])] = row_number_or_null(m.means[k]);
   return extra;
 }
 
@@ -108,12 +108,12 @@ std::string to_jsonl_line(const SweepRow& row) {
   j["params"] = params;
   nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
   for (std::size_t k = 0; k < eval::kNumMetrics; ++k)
-    metrics[std::string(eval::kMetricNames[k])] = number_or_null(row.metrics[k]);
+    metrics[std::string(eval::kMetricNames[k])] = row_number_or_null(row.metrics[k]);
   j["metrics"] = metrics;
   nlohmann::ordered_json amota = nlohmann::ordered_json::object(), mota = nlohmann::ordered_json::object();
   for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
-    amota[std::string(kClassNames[c])] = number_or_null(row.class_amota[c]);
-    mota[std::string(kClassNames[c])] = number_or_null(row.class_mota[c]);
+    amota[std::string(kClassNames[c])] = row_number_or_null(row.class_amota[c]);
+    mota[std::string(kClassNames[c])] = row_number_or_null(row.class_mota[c]);
   }
   j["amota"] = amota;
   j["mota"] = mota;

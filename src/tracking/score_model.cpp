@@ -13,7 +13,7 @@ namespace {
 
 constexpr const char* kFormat = "scoretrack-score-model";
 
-[[noreturn]] void bad(const std::string& source, const std::string& place, const std::string& what) {
+[[noreturn]] void bad_model(const std::string& source, const std::string& place, const std::string& what) {
   throw ConfigError(source + ": " + place + ": " + what);
 }
 
@@ -37,63 +37,63 @@ const char* activation_name(Activation a) {
 int size_field(const nlohmann::json& layer, const char* key, const std::string& source,
                const std::string& place) {
   const auto it = layer.find(key);
-  if (it == layer.end()) bad(source, place, std::string("missing \"") + key + "\"");
+  if (it == layer.end()) bad_model(source, place, std::string("missing \"") + key + "\"");
   if (!it->is_number_integer() || it->get<long long>() < 1 || it->get<long long>() > 100000)
-    bad(source, place + "." + key, "expected an integer in [1, 100000]");
+    bad_model(source, place + "." + key, "expected an integer in [1, 100000]");
   return it->get<int>();
 }
 
 float finite_float(const nlohmann::json& v, const std::string& source, const std::string& place) {
-  if (!v.is_number()) bad(source, place, "expected a number");
+  if (!v.is_number()) bad_model(source, place, "expected a number");
   const double d = v.get<double>();
   const auto f = static_cast<float>(d);
-  if (!std::isfinite(d) || !std::isfinite(f)) bad(source, place, "not a finite float32 number");
+  if (!std::isfinite(d) || !std::isfinite(f)) bad_model(source, place, "not a finite float32 number");
   return f;
 }
 
 DenseLayer layer_from_json(const nlohmann::json& j, const std::string& source, const std::string& place) {
-  if (!j.is_object()) bad(source, place, "expected an object");
+  if (!j.is_object()) bad_model(source, place, "expected an object");
   for (const auto& [key, unused] : j.items()) {
     if (key != "in" && key != "out" && key != "weight" && key != "bias" && key != "activation" &&
         key != "negative_slope")
-      bad(source, place, "unknown key \"" + excerpt(key) + "\"");
+      bad_model(source, place, "unknown key \"" + excerpt(key) + "\"");
   }
   DenseLayer l;
   l.in = size_field(j, "in", source, place);
   l.out = size_field(j, "out", source, place);
   const auto w = j.find("weight");
-  if (w == j.end()) bad(source, place, "missing \"weight\"");
+  if (w == j.end()) bad_model(source, place, "missing \"weight\"");
   if (!w->is_array() || w->size() != static_cast<std::size_t>(l.out))
-    bad(source, place + ".weight", "expected " + std::to_string(l.out) + " rows (out)");
+    bad_model(source, place + ".weight", "expected " + std::to_string(l.out) + " rows (out)");
   l.weight.reserve(static_cast<std::size_t>(l.in) * static_cast<std::size_t>(l.out));
   for (std::size_t r = 0; r < w->size(); ++r) {
     const auto& row = (*w)[r];
     const std::string row_place = place + ".weight[" + std::to_string(r) + "]";
     if (!row.is_array() || row.size() != static_cast<std::size_t>(l.in))
-      bad(source, row_place, "expected " + std::to_string(l.in) + " numbers (in)");
+      bad_model(source, row_place, "expected " + std::to_string(l.in) + " numbers (in)");
     for (std::size_t c = 0; c < row.size(); ++c)
       l.weight.push_back(finite_float(row[c], source, row_place + "[" + std::to_string(c) + "]"));
   }
   const auto b = j.find("bias");
-  if (b == j.end()) bad(source, place, "missing \"bias\"");
+  if (b == j.end()) bad_model(source, place, "missing \"bias\"");
   if (!b->is_array() || b->size() != static_cast<std::size_t>(l.out))
-    bad(source, place + ".bias", "expected " + std::to_string(l.out) + " numbers (out)");
+    bad_model(source, place + ".bias", "expected " + std::to_string(l.out) + " numbers (out)");
   for (std::size_t i = 0; i < b->size(); ++i)
     l.bias.push_back(finite_float((*b)[i], source, place + ".bias[" + std::to_string(i) + "]"));
   const auto a = j.find("activation");
   if (a != j.end()) {
-    if (!a->is_string()) bad(source, place + ".activation", "expected a string");
+    if (!a->is_string()) bad_model(source, place + ".activation", "expected a string");
     const auto name = a->get<std::string>();
     const auto e = std::find_if(std::begin(kActivations), std::end(kActivations),
                                 [&](const ActivationName& x) { return name == x.name; });
     if (e == std::end(kActivations))
-      bad(source, place + ".activation",
-          "unknown activation \"" + excerpt(name) + "\" (identity, relu, leaky_relu, tanh, sigmoid)");
+      bad_model(source, place + ".activation",
+                "unknown activation \"" + excerpt(name) + "\" (identity, relu, leaky_relu, tanh, sigmoid)");
     l.activation = e->activation;
   }
   if (const auto s = j.find("negative_slope"); s != j.end()) {
     if (l.activation != Activation::leaky_relu)
-      bad(source, place + ".negative_slope", "only for the leaky_relu activation");
+      bad_model(source, place + ".negative_slope", "only for the leaky_relu activation");
     l.negative_slope = finite_float(*s, source, place + ".negative_slope");
   }
   return l;
@@ -121,68 +121,71 @@ float activate(const DenseLayer& l, float x) {
 
 ScoreModel::ScoreModel(std::vector<DenseLayer> layers) : layers_(std::move(layers)) {
   const std::string source = "score model";
-  if (layers_.empty()) bad(source, "layers", "no layers");
+  if (layers_.empty()) bad_model(source, "layers", "no layers");
   for (std::size_t i = 0; i < layers_.size(); ++i) {
     const DenseLayer& l = layers_[i];
     const std::string place = "layers[" + std::to_string(i) + "]";
     const int expected_in = i == 0 ? 2 : layers_[i - 1].out;
     if (l.in != expected_in)
-      bad(source, place,
-          "takes " + std::to_string(l.in) + " inputs, expected " + std::to_string(expected_in));
+      bad_model(source, place,
+                "takes " + std::to_string(l.in) + " inputs, expected " + std::to_string(expected_in));
     if (l.weight.size() != static_cast<std::size_t>(l.in) * static_cast<std::size_t>(l.out) ||
         l.bias.size() != static_cast<std::size_t>(l.out))
-      bad(source, place, "weight or bias size does not match in x out");
+      bad_model(source, place, "weight or bias size does not match in x out");
     const auto finite = [](float v) { return std::isfinite(v); };
     if (!std::all_of(l.weight.begin(), l.weight.end(), finite) ||
         !std::all_of(l.bias.begin(), l.bias.end(), finite) || !std::isfinite(l.negative_slope))
-      bad(source, place, "weights must be finite");
+      bad_model(source, place, "weights must be finite");
   }
   if (layers_.back().out != 1)
-    bad(source, "layers[" + std::to_string(layers_.size() - 1) + "]",
-        "gives " + std::to_string(layers_.back().out) + " outputs, expected 1");
+    bad_model(source, "layers[" + std::to_string(layers_.size() - 1) + "]",
+              "gives " + std::to_string(layers_.back().out) + " outputs, expected 1");
 }
 
 ScoreModel::ScoreModel(ScoreTable table) : table_(std::move(table)) {
   const std::string source = "score model";
-  if (table_.bins < 1 || table_.bins > 10000) bad(source, "table.bins", "expected an integer in [1, 10000]");
+  if (table_.bins < 1 || table_.bins > 10000)
+    bad_model(source, "table.bins", "expected an integer in [1, 10000]");
   const auto n = static_cast<std::size_t>(table_.bins + 1);
-  if (table_.values.size() != n * n) bad(source, "table.values", "expected (bins + 1) x (bins + 1) numbers");
+  if (table_.values.size() != n * n)
+    bad_model(source, "table.values", "expected (bins + 1) x (bins + 1) numbers");
   if (!std::all_of(table_.values.begin(), table_.values.end(), [](float v) { return std::isfinite(v); }))
-    bad(source, "table.values", "values must be finite");
+    bad_model(source, "table.values", "values must be finite");
 }
 
 ScoreModel ScoreModel::from_json(const nlohmann::json& j, const std::string& source) {
-  if (!j.is_object()) bad(source, "top level", "expected a JSON object");
+  if (!j.is_object()) bad_model(source, "top level", "expected a JSON object");
   const auto f = j.find("format");
   if (f == j.end() || !f->is_string() || f->get<std::string>() != kFormat)
-    bad(source, "format", std::string("expected \"") + kFormat + "\"");
+    bad_model(source, "format", std::string("expected \"") + kFormat + "\"");
   const auto v = j.find("version");
   if (v == j.end() || !v->is_number_integer() || v->get<long long>() != 1)
-    bad(source, "version", "expected 1");
+    bad_model(source, "version", "expected 1");
   if (const auto t = j.find("table"); t != j.end()) {
-    if (j.contains("layers")) bad(source, "table", "a model has layers or a table, not both");
-    if (!t->is_object()) bad(source, "table", "expected an object");
+    if (j.contains("layers")) bad_model(source, "table", "a model has layers or a table, not both");
+    if (!t->is_object()) bad_model(source, "table", "expected an object");
     const auto b = t->find("bins");
     if (b == t->end() || !b->is_number_integer() || b->get<long long>() < 1 || b->get<long long>() > 10000)
-      bad(source, "table.bins", "expected an integer in [1, 10000]");
+      bad_model(source, "table.bins", "expected an integer in [1, 10000]");
     ScoreTable table;
     table.bins = b->get<int>();
     const auto n = static_cast<std::size_t>(table.bins + 1);
     const auto vs = t->find("values");
     if (vs == t->end() || !vs->is_array() || vs->size() != n)
-      bad(source, "table.values", "expected " + std::to_string(n) + " rows");
+      bad_model(source, "table.values", "expected " + std::to_string(n) + " rows");
     for (std::size_t r = 0; r < n; ++r) {
       const auto& row = (*vs)[r];
       const std::string place = "table.values[" + std::to_string(r) + "]";
       if (!row.is_array() || row.size() != n)
-        bad(source, place, "expected " + std::to_string(n) + " numbers");
+        bad_model(source, place, "expected " + std::to_string(n) + " numbers");
       for (std::size_t c = 0; c < n; ++c)
         table.values.push_back(finite_float(row[c], source, place + "[" + std::to_string(c) + "]"));
     }
     return ScoreModel(std::move(table));
   }
   const auto ls = j.find("layers");
-  if (ls == j.end() || !ls->is_array() || ls->empty()) bad(source, "layers", "expected a non-empty array");
+  if (ls == j.end() || !ls->is_array() || ls->empty())
+    bad_model(source, "layers", "expected a non-empty array");
   std::vector<DenseLayer> layers;
   for (std::size_t i = 0; i < ls->size(); ++i)
     layers.push_back(layer_from_json((*ls)[i], source, "layers[" + std::to_string(i) + "]"));

@@ -104,13 +104,13 @@ class HungarianSolver final : public AssignmentSolver {
   }
 };
 
-using Factory = std::unique_ptr<AssignmentSolver> (*)();
+using SolverFactory = std::unique_ptr<AssignmentSolver> (*)();
 template <typename Solver>
 std::unique_ptr<AssignmentSolver> make() {
   return std::make_unique<Solver>();
 }
 
-constexpr std::pair<std::string_view, Factory> kSolvers[] = {
+constexpr std::pair<std::string_view, SolverFactory> kSolvers[] = {
     {"greedy", &make<GreedySolver>},
     {"hungarian", &make<HungarianSolver>},
 };

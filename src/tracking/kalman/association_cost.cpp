@@ -35,13 +35,13 @@ class OneMinusGiou final : public AssociationCost {
   }
 };
 
-using Factory = std::unique_ptr<AssociationCost> (*)();
+using CostFactory = std::unique_ptr<AssociationCost> (*)();
 template <typename Cost>
 std::unique_ptr<AssociationCost> make() {
   return std::make_unique<Cost>();
 }
 
-constexpr std::pair<std::string_view, Factory> kCosts[] = {
+constexpr std::pair<std::string_view, CostFactory> kCosts[] = {
     {"centre", &make<CentreDistance>},
     {"mahalanobis", &make<Mahalanobis>},
     {"iou", &make<OneMinusIou>},

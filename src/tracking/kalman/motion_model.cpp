@@ -8,7 +8,7 @@
 namespace scoretrack::tracking::kalman {
 namespace {
 
-using Factory = std::unique_ptr<MotionModel> (*)(const MotionNoise&, bool);
+using ModelFactory = std::unique_ptr<MotionModel> (*)(const MotionNoise&, bool);
 
 template <typename Model>
 std::unique_ptr<MotionModel> make(const MotionNoise& noise, bool use_velocity) {
@@ -16,7 +16,7 @@ std::unique_ptr<MotionModel> make(const MotionNoise& noise, bool use_velocity) {
 }
 
 // The registry: a new motion model is one more row.
-constexpr std::pair<std::string_view, Factory> kModels[] = {
+constexpr std::pair<std::string_view, ModelFactory> kModels[] = {
     {"cv", &make<ConstantVelocityModel>},
     {"ctrv", &make<CtrvModel>},
 };
