@@ -14,6 +14,12 @@ option(SCORETRACK_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(SCORETRACK_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(SCORETRACK_PYTHON "Build the Python extension module (python/)" OFF)
 option(SCORETRACK_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+# The library and the CLI compiled as a few combined sources (CMake unity build): the heavy headers
+# (nlohmann-json, spdlog/fmt, simdjson, Eigen, CLI11) are parsed and their templates instantiated once per
+# batch instead of once per file; the first build takes about half the CPU time. OFF rebuilds single files
+# while editing.
+option(SCORETRACK_UNITY_BUILD "Compile the library and the CLI in combined batches (faster first build)" ON)
+set(SCORETRACK_UNITY_BATCH_SIZE 16 CACHE STRING "Sources per combined batch of the library (SCORETRACK_UNITY_BUILD)")
 
 find_package(simdjson REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -53,6 +59,10 @@ add_custom_target(scoretrack_version_info
   COMMENT "Recording the version and commit")
 add_library(scoretrack_lib STATIC ${SCORETRACK_SOURCES} ${SCORETRACK_PRESETS_CPP} ${SCORETRACK_VERSION_CPP})
 add_dependencies(scoretrack_lib scoretrack_version_info)
+# The version file is rewritten at every build: on its own, it does not recompile a batch.
+set_source_files_properties(${SCORETRACK_VERSION_CPP} ${SCORETRACK_PRESETS_CPP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_target_properties(scoretrack_lib PROPERTIES UNITY_BUILD ${SCORETRACK_UNITY_BUILD}
+                      UNITY_BUILD_BATCH_SIZE ${SCORETRACK_UNITY_BATCH_SIZE})
 target_include_directories(scoretrack_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 if(SCORETRACK_PYTHON)
   # Linked into a shared extension module. (-ffp-contract=off keeps the arithmetic the same.)
@@ -64,6 +74,8 @@ target_link_libraries(scoretrack_lib PUBLIC simdjson::simdjson nlohmann_json::nl
 file(GLOB SCORETRACK_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(scoretrack ${SCORETRACK_APP_SOURCES})
 target_link_libraries(scoretrack PRIVATE scoretrack_lib CLI11::CLI11)
+# Every command includes CLI11 (header-only): two batches, one per core.
+set_target_properties(scoretrack PROPERTIES UNITY_BUILD ${SCORETRACK_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 9)
 
 # The installed tool: the binary, the presets (also embedded) and the plotting scripts the binary runs,
 # where it finds them from PREFIX/bin (apps/python_script.hpp), and bash completion.
