@@ -6,7 +6,9 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install_deps.sh"
-BUILD_DIR=${BUILD_DIR:-$root/build} BUILD_TYPE=Release "$root/scripts/build.sh" -DSCORETRACK_BUILD_TESTS=OFF
+# Only the CLI: not the benchmarks, the tests or the bash completion (scripts/bench_build.sh times this build).
+BUILD_DIR=${BUILD_DIR:-$root/build} BUILD_TYPE=Release TARGETS=scoretrack "$root/scripts/build.sh" \
+  -DSCORETRACK_BUILD_TESTS=OFF
 bin=${BUILD_DIR:-$root/build}/scoretrack
 data=$root/data_samples
 out=${DEMO_OUT:-$root/out/demo}
