@@ -64,10 +64,12 @@ set_source_files_properties(${SCORETRACK_VERSION_CPP} ${SCORETRACK_PRESETS_CPP} 
 set_target_properties(scoretrack_lib PROPERTIES UNITY_BUILD ${SCORETRACK_UNITY_BUILD}
                       UNITY_BUILD_BATCH_SIZE ${SCORETRACK_UNITY_BATCH_SIZE})
 target_include_directories(scoretrack_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
-if(SCORETRACK_PYTHON)
-  # Linked into a shared extension module. (-ffp-contract=off keeps the arithmetic the same.)
-  set_target_properties(scoretrack_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
-endif()
+# Position-independent whether or not the Python module is built (it links the library into a shared
+# object), so a tree configured without SCORETRACK_PYTHON, e.g. demo.sh's build/, gains the module without
+# recompiling the library (setup.py reuses it). No interposition: the calls inside the library are
+# inlined as in an executable. (-ffp-contract=off keeps the arithmetic the same.)
+set_target_properties(scoretrack_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(scoretrack_lib PRIVATE -fno-semantic-interposition)
 target_link_libraries(scoretrack_lib PUBLIC simdjson::simdjson nlohmann_json::nlohmann_json
                       spdlog::spdlog Eigen3::Eigen Threads::Threads)
 

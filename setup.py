@@ -38,18 +38,52 @@ def _run(command, tty):
         raise subprocess.CalledProcessError(p.returncode, command)
 
 
+def _cache_entries(cache: Path) -> dict:
+    entries = {}
+    for line in cache.read_text(errors="replace").splitlines():
+        if line.startswith(("//", "#")) or "=" not in line:
+            continue
+        key, _, value = line.partition("=")
+        entries[key.partition(":")[0]] = value
+    return entries
+
+
+def _reusable_build_dir():
+    """build/ of this checkout (scripts/build.sh's and demo.sh's tree) when it is a plain Release tree of
+    this source: the library is position-independent in every tree, so the module links the objects
+    already there and only python/src/*.cpp is compiled. SCORETRACK_PIP_REUSE_BUILD=0 turns this off."""
+    if os.environ.get("SCORETRACK_PIP_REUSE_BUILD", "1") == "0":
+        return None
+    build_dir = ROOT / "build"
+    cache = build_dir / "CMakeCache.txt"
+    if not cache.exists():
+        return None
+    e = _cache_entries(cache)
+    same_source = Path(e.get("CMAKE_HOME_DIRECTORY", "/nonexistent")).resolve() == ROOT
+    plain = (e.get("CMAKE_BUILD_TYPE") == "Release" and e.get("SCORETRACK_SANITIZE", "OFF") == "OFF"
+             and e.get("SCORETRACK_FUZZ", "OFF") == "OFF" and not e.get("CMAKE_CXX_FLAGS", "").strip())
+    return build_dir if same_source and plain else None
+
+
 class CMakeBuild(build_ext):
     def build_extension(self, ext: Extension) -> None:
         # SCORETRACK_CMAKE_BUILD_DIR reuses a configured build tree (scripts/test.sh builds the module and
-        # the CLI there first): nothing is compiled twice. Otherwise a Release tree under build-pip/, kept
-        # between installs.
+        # the CLI there first): nothing is compiled twice. Otherwise build/ when it is a Release tree of this
+        # checkout (demo.sh's), else a Release tree under build-pip/, kept between installs.
         given = os.environ.get("SCORETRACK_CMAKE_BUILD_DIR")
-        build_dir = Path(given).resolve() if given else Path(self.build_temp).resolve() / "cmake"
+        reused = None if given else _reusable_build_dir()
+        if given:
+            build_dir = Path(given).resolve()
+        elif reused:
+            build_dir = reused
+        else:
+            build_dir = Path(self.build_temp).resolve() / "cmake"
         target = Path(self.get_ext_fullpath(ext.name)).resolve()
         tty = _progress_stream()
         if tty:
             tty.write(f"scoretrack: building the extension and the CLI in {build_dir}\n")
-        if not (build_dir / "CMakeCache.txt").exists():
+        cache = build_dir / "CMakeCache.txt"
+        if not cache.exists():
             configure = [
                 "cmake", "-S", str(ROOT), "-B", str(build_dir),
                 "-DCMAKE_BUILD_TYPE=Release",
@@ -60,6 +94,11 @@ class CMakeBuild(build_ext):
                 f"-DPython_EXECUTABLE={sys.executable}",
             ]
             _run(configure, tty)
+        elif _cache_entries(cache).get("SCORETRACK_PYTHON", "OFF") != "ON" or reused:
+            # A tree configured without the module (or build/, whose interpreter may be another): the
+            # module is added; the library's objects stay.
+            _run(["cmake", "-S", str(ROOT), "-B", str(build_dir), "-DSCORETRACK_PYTHON=ON",
+                  f"-DPython_EXECUTABLE={sys.executable}"], tty)
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", str(os.cpu_count() or 1))
         _run(["cmake", "--build", str(build_dir), "--target", "_scoretrack", "scoretrack",
               "scoretrack_completion", "-j", jobs], tty)
