@@ -7,6 +7,8 @@ find_package(pybind11 CONFIG REQUIRED)
 file(GLOB SCORETRACK_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_scoretrack ${SCORETRACK_PYTHON_SOURCES})
 target_link_libraries(_scoretrack PRIVATE scoretrack_lib)
+# Every binding includes pybind11: two combined batches, one per core (SCORETRACK_UNITY_BUILD).
+set_target_properties(_scoretrack PROPERTIES UNITY_BUILD ${SCORETRACK_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 4)
 
 # A package directory next to the build: build-dir/python/scoretrack/{__init__.py, _scoretrack*.so, ...},
 # importable with PYTHONPATH=build-dir/python (what scripts/test.sh does).
