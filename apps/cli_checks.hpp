@@ -3,6 +3,7 @@
 // as doubles ("[1 - 1.797e+308]") and accept fractions for integer options; these name the integer range.
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <initializer_list>
 #include <limits>
 #include <string>
 #include <system_error>
@@ -44,6 +45,14 @@ inline CLI::Validator number_in(double lo, double hi) {
         return {};
       },
       "NUMBER in " + CLI::detail::to_string(lo) + ".." + CLI::detail::to_string(hi));
+}
+
+// No flag is accepted and then ignored: throws ConfigError "COMMAND: FLAG has no effect WHY" for the first
+// of `flags` given on `cmd`.
+inline void refuse_given(const CLI::App* cmd, std::initializer_list<const char*> flags,
+                         const std::string& why) {
+  for (const char* flag : flags)
+    if (cmd->count(flag)) throw ConfigError(cmd->get_name() + ": " + flag + " has no effect " + why);
 }
 
 }  // namespace scoretrack::app

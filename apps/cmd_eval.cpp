@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "cache_flags.hpp"
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "python_script.hpp"
@@ -30,8 +31,8 @@ struct EvalArgs {
   std::string results, dataroot, version = "v1.0-trainval", split = "val", output_dir, scenes, config;
   std::string compat = "1.4";
   std::string distance_rounding = "openblas-avx2";
-  std::string cache_dir;
-  bool per_scene = false, no_cache = false;
+  GtCacheFlags cache;
+  bool per_scene = false;
   bool extra_metrics = false;
   std::string render_curves;
   std::string events;
@@ -62,12 +63,7 @@ void run_eval(const EvalArgs& a) {
 
   eval::GtLoadRequest req{a.dataroot, a.version, a.split, comma_list(a.scenes)};
   if (!a.scenes.empty() && req.scenes.empty()) throw ConfigError("--scenes: no scene names given");
-  eval::GtCacheOptions cache;
-  cache.enabled = !a.no_cache;
-  if (!a.cache_dir.empty()) {
-    cache.dir = a.cache_dir;
-    cache.min_table_bytes = 0;  // asked for explicitly: every database is cached
-  }
+  eval::GtCacheOptions cache = a.cache.options();
   const auto prepared = eval::prepare_evaluation(
       req, cfg, [&] { return eval::read_tracking_submission(a.results, options.threads); }, a.results,
       options.threads, !a.events.empty(), &cache);
@@ -155,10 +151,10 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--events", args->events,
                   "Write every MATCH / SWITCH / FN / FP at each class's best-MOTA threshold, with positions "
                   "(JSON, docs/diagnostics.md)");
-  cmd->add_flag("--no-cache", args->no_cache, "Read the tables even if the ground-truth cache has them");
-  cmd->add_option("--cache-dir", args->cache_dir,
-                  "Ground-truth cache folder (default $SCORETRACK_CACHE_DIR, $XDG_CACHE_HOME/scoretrack or "
-                  "~/.cache/scoretrack; databases under 32 MB of tables are cached only here)");
+  args->cache.add_to(
+      cmd,
+      "Ground-truth cache folder (default $SCORETRACK_CACHE_DIR, $XDG_CACHE_HOME/scoretrack or "
+      "~/.cache/scoretrack; databases under 32 MB of tables are cached only here)");
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
       ->check(integer_in<unsigned>(0))
       ->capture_default_str();

@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "fusion_options.hpp"
 #include "progress.hpp"
@@ -49,13 +50,20 @@ tracking::TrackerConfig fuse_config(const FuseArgs& a) {
   return c;
 }
 
-void run_fuse(const FuseArgs& a) {
+void run_fuse(const FuseArgs& a, const CLI::App* cmd) {
   const auto config = fuse_config(a);
   if (a.dump_config) {
     nlohmann::json j;
     j["output_classes"] = tracking::to_json(config)["output_classes"];
     j["max_boxes_per_sample"] = config.max_boxes_per_sample;
     j["fusion"] = fusion::to_json(*config.fusion);
+    // Without --output only the config is printed: what the run would read is ignored.
+    if (a.output.empty()) {
+      refuse_given(cmd,
+                   {"--tracks", "--with", "--frames", "--dataroot", "--version", "--split", "--scenes",
+                    "--meta", "--ignore-extra-samples"},
+                   "with --dump-config and no --output (which only prints the config)");
+    }
     std::cout << j.dump(2) << "\n";
     if (a.output.empty()) return;
   }
@@ -104,7 +112,7 @@ void add_fuse_command(CLI::App& app) {
   cmd->add_flag("--ignore-extra-samples", args->ignore_extra, "Skip samples not in the frame list");
   cmd->add_flag("--dump-config", args->dump_config, "Print the effective fusion config as JSON");
   args->fusion.add_to(cmd);
-  cmd->callback([args] { run_fuse(*args); });
+  cmd->callback([args, cmd] { run_fuse(*args, cmd); });
 }
 
 }  // namespace scoretrack::app

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
@@ -70,7 +71,13 @@ void add_learn_update_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Threads (1 to 4; the result does not depend on it)")
       ->capture_default_str();
   cmd->add_option("--bins", args->bins, "Cells per axis of the isotonic table")->capture_default_str();
-  cmd->callback([args] { run_learn_update(*args); });
+  cmd->callback([args, cmd] {
+    // Each method has its own options: one given to the other method would be ignored.
+    if (args->method == "network") refuse_given(cmd, {"--bins"}, "with --method network");
+    if (args->method == "isotonic")
+      refuse_given(cmd, {"--epochs", "--seed", "--threads"}, "with --method isotonic");
+    run_learn_update(*args);
+  });
 }
 
 }  // namespace scoretrack::app

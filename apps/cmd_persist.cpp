@@ -51,6 +51,16 @@ void run_persist(const PersistOptions& o) {
   persist::OisConfig config;
   if (!o.config.empty()) config = persist::load_ois_config_or_preset(o.config);
   if (o.dump_config) {
+    // Printing the config is all --dump-config does: the run's inputs and outputs would be ignored.
+    for (const auto& [value, flag] : {std::pair{&o.input, "--input"},
+                                      {&o.output, "--output"},
+                                      {&o.log, "--log"},
+                                      {&o.eval, "--eval"},
+                                      {&o.eval_json, "--eval-json"},
+                                      {&o.bins, "--bins"}})
+      if (!value->empty())
+        throw ConfigError(
+            concat("persist --dump-config prints the config and exits: ", flag, " has no effect with it"));
     std::printf("%s\n", persist::ois_config_json(config).c_str());
     return;
   }

@@ -71,7 +71,7 @@ void add_simulate_command(CLI::App& app) {
                     ->capture_default_str();
   cmd->callback([cmd, options, difficulty, ois, ois_options, noise, drift, scenes] {
     // No option is accepted and then ignored: a combination in which one has no effect is refused.
-    if (*ois && (options->detector != "centerpoint" || !options->detector_model.empty()))
+    if (*ois && (cmd->count("--detector") || cmd->count("--detector-model")))
       throw ConfigError("simulate: --detector and --detector-model shape the tracking detections, not --ois");
     // Checked before anything is written.
     (void)sim::apply_detector_profile({}, options->detector);
@@ -87,13 +87,10 @@ void add_simulate_command(CLI::App& app) {
       if (scenes->count() == 0) options->scenes = 0;  // all 850
     }
     if (*ois) {
-      for (const char* flag : {"--scenes", "--version", "--split", "--boxes-per-sample", "--difficulty",
-                               "--samples-per-scene", "--camera-tracks"}) {
-        if (cmd->count(flag))
-          throw ConfigError(concat("simulate: ", flag,
-                                   " has no effect with --ois (its options are --seed, "
-                                   "--centroid-noise-scale and --odometry-drift)"));
-      }
+      refuse_given(cmd,
+                   {"--scenes", "--version", "--split", "--boxes-per-sample", "--difficulty",
+                    "--samples-per-scene", "--camera-tracks"},
+                   "with --ois (its options are --seed, --centroid-noise-scale and --odometry-drift)");
     }
     io::check_output_directory(options->out_dir, "--out");
     if (*ois) {

@@ -11,6 +11,7 @@
 #include <optional>
 #include <thread>
 
+#include "cache_flags.hpp"
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
@@ -37,8 +38,8 @@ struct SweepArgs {
   unsigned jobs = 0;
   std::uint64_t max_configs = 10000;
   double checkpoint_every = 10.0;
-  bool per_class = false, ignore_extra = false, no_cache = false, extra_metrics = false;
-  std::string cache_dir;
+  bool per_class = false, ignore_extra = false, extra_metrics = false;
+  GtCacheFlags cache;
 };
 
 struct MergeArgs {
@@ -175,19 +176,17 @@ void run_sweep(const SweepArgs& a) {
   unsigned jobs = a.jobs;
   if (!plan.todo.empty() || a.per_class) {
     const auto t0 = std::chrono::steady_clock::now();
-    const sweep::SweepInputRequest request{
-        .detections = a.detections,
-        .dataroot = a.dataroot,
-        .version = a.version,
-        .split = a.split,
-        .eval_config = a.eval_config,
-        .camera = a.fuse,
-        .gt_cache = {.enabled = !a.no_cache,
-                     .dir = a.cache_dir,
-                     .min_table_bytes = a.cache_dir.empty() ? 32ull << 20 : 0},
-        .on_ground_truth = [&](const eval::GroundTruth& gt) {
-          jobs = checked_jobs(a, gt, std::max<std::size_t>(1, plan.todo.size()));
-        }};
+    const sweep::SweepInputRequest request{.detections = a.detections,
+                                           .dataroot = a.dataroot,
+                                           .version = a.version,
+                                           .split = a.split,
+                                           .eval_config = a.eval_config,
+                                           .camera = a.fuse,
+                                           .gt_cache = a.cache.options(),
+                                           .on_ground_truth = [&](const eval::GroundTruth& gt) {
+                                             jobs = checked_jobs(a, gt,
+                                                                 std::max<std::size_t>(1, plan.todo.size()));
+                                           }};
     inputs = sweep::load_sweep_inputs(request);
     data = inputs->data();
     data.extra_metrics = extra_metrics;
@@ -286,18 +285,28 @@ void run_merge(const MergeArgs& a) {
   if (a.dirs.empty()) throw ConfigError("sweep merge needs at least one DIR");
   if (a.out.empty()) throw ConfigError("sweep merge needs --out DIR");
   io::check_output_directory(a.out, "--out");
-  std::vector<sweep::SweepRow> rows;
   for (const auto& d : a.dirs) {
     if (!std::filesystem::exists(std::filesystem::path(d) / sweep::kResultsJsonl)) {
       throw ConfigError(d + ": no " + sweep::kResultsJsonl + " (not a sweep directory)");
     }
+  }
+  // No sweep may write a folder while it is read or written here: --out is locked as a sweep locks it,
+  // every other input folder shared (a sweep still running in one is refused, none starts meanwhile).
+  const io::DirectoryLock lock(a.out, "sweep merge --out");
+  std::vector<std::unique_ptr<io::DirectoryReadLock>> read_locks;
+  for (const auto& d : a.dirs) {
+    std::error_code ec;
+    if (!std::filesystem::equivalent(d, a.out, ec))
+      read_locks.push_back(std::make_unique<io::DirectoryReadLock>(d, "sweep merge"));
+  }
+  std::vector<sweep::SweepRow> rows;
+  for (const auto& d : a.dirs) {
     auto part = sweep::read_results(d);
     spdlog::info("sweep merge: {} rows from {}", part.size(), d);
     rows.insert(rows.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
   }
   const std::size_t read = rows.size();
   rows = sweep::merge_rows(std::move(rows));
-  const io::DirectoryLock lock(a.out, "sweep merge --out");
   sweep::write_results(a.out, rows);
   spdlog::info("sweep merge: {} rows ({} duplicates dropped) -> {}", rows.size(), read - rows.size(), a.out);
   warn_rows_without_extra(rows, metric, "sweep merge");
@@ -348,8 +357,7 @@ void add_sweep_command(CLI::App& app) {
                   "Seconds between saves of the finished rows to --out (what an interrupted sweep keeps)")
       ->check(number_in(0.01, 86400))
       ->capture_default_str();
-  cmd->add_flag("--no-cache", args->no_cache, "Read the tables even if the ground-truth cache has them");
-  cmd->add_option("--cache-dir", args->cache_dir, "Ground-truth cache folder (as eval --cache-dir)");
+  args->cache.add_to(cmd, "Ground-truth cache folder (as eval --cache-dir)");
   cmd->add_option("--eval-config", args->eval_config, "Evaluation config JSON (default tracking_nips_2019)");
   cmd->add_option("--out", args->out,
                   "Sweep directory (results.csv, results.jsonl, best.json; resumed if present)");
@@ -359,7 +367,17 @@ void add_sweep_command(CLI::App& app) {
   merge_cmd->add_option("--out", merge->out, "Merged sweep directory")->required();
   merge_cmd->add_option("--metric", merge->metric, "Ranking metric (as sweep --metric)")
       ->capture_default_str();
-  merge_cmd->callback([merge] { run_merge(*merge); });
+  merge_cmd->callback([merge, cmd] {
+    // Options of `sweep` itself (before `merge`, or after it by CLI11's fallthrough) do nothing here.
+    for (const CLI::Option* opt : cmd->get_options()) {
+      if (opt->count() > 0 && opt != cmd->get_help_ptr()) {
+        throw ConfigError(concat("sweep merge: ", opt->get_name(),
+                                 " was given to sweep, not to merge, and would do nothing (merge takes DIRS, "
+                                 "--out and --metric, after the word merge)"));
+      }
+    }
+    run_merge(*merge);
+  });
   cmd->callback([args, merge_cmd] {
     if (merge_cmd->parsed()) return;
     run_sweep(*args);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <unordered_map>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "fusion_options.hpp"
 #include "progress.hpp"
@@ -104,9 +105,28 @@ void run_track_and_fuse(const TrackArgs& a, const tracking::TrackerConfig& confi
       stats.fusion.tracks, a.output, seconds);
 }
 
-void run_track(const TrackArgs& a) {
+void run_track(const TrackArgs& a, const CLI::App* cmd) {
   const auto config = effective_config(a);
+  if (!a.score_model.empty()) {
+    // The model is the learned update's, which only the score lifecycle runs: otherwise it is ignored.
+    const auto learned = [](const tracking::TrackerConfig& t) {
+      return t.lifecycle == tracking::Lifecycle::score && t.score_update == tracking::ScoreUpdate::learned;
+    };
+    bool used = learned(config);
+    for (const auto& e : config.per_class) used = used || learned(e.config);
+    if (!used)
+      throw ConfigError(
+          "track: --score-model has no effect without the learned update (--lifecycle score --score-update "
+          "learned)");
+  }
   if (a.dump_config) {
+    // Without --output only the config is printed: what the run would read is ignored.
+    if (a.output.empty()) {
+      refuse_given(cmd,
+                   {"--detections", "--frames", "--dataroot", "--version", "--split", "--scenes", "--meta",
+                    "--ignore-extra-samples", "--fuse", "--write-training-pairs"},
+                   "with --dump-config and no --output (which only prints the config)");
+    }
     std::cout << tracking::to_json(config).dump(2) << "\n";
     if (a.output.empty()) return;
   }
@@ -218,7 +238,7 @@ void add_track_command(CLI::App& app) {
       "--write-training-pairs", args->training_pairs,
       "Also write CBMOT's training pairs of the learned update (train_data_2input.json; needs --dataroot)");
   args->fusion.add_to(cmd);
-  cmd->callback([args] { run_track(*args); });
+  cmd->callback([args, cmd] { run_track(*args, cmd); });
 }
 
 }  // namespace scoretrack::app

@@ -5,6 +5,7 @@
 #include <memory>
 #include <thread>
 
+#include "cache_flags.hpp"
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "python_script.hpp"
@@ -19,8 +20,8 @@ namespace {
 
 struct TuneArgs {
   tune::TuneOptions options;
-  std::string metric = "amota", scenes, cache_dir;
-  bool no_cache = false;
+  std::string metric = "amota", scenes;
+  GtCacheFlags cache;
 };
 
 std::vector<std::string> split_scenes(const std::string& s) {
@@ -42,8 +43,7 @@ void run_tune_command(TuneArgs& a) {
     throw ConfigError("tune: --metric must be amota or hota, not '" + excerpt(a.metric) + "'");
   o.metric = a.metric == "amota" ? tune::TuneMetric::amota : tune::TuneMetric::hota;
   o.inputs.scenes = split_scenes(a.scenes);
-  o.inputs.gt_cache = {
-      .enabled = !a.no_cache, .dir = a.cache_dir, .min_table_bytes = a.cache_dir.empty() ? 32ull << 20 : 0};
+  o.inputs.gt_cache = a.cache.options();
   if (o.threads == 0) o.threads = std::max(1u, std::thread::hardware_concurrency());
   // Every parameter and output is checked before the inputs are read.
   io::check_output_file(o.out, "--out");
@@ -99,9 +99,13 @@ void add_tune_command(CLI::App& app) {
   cmd->add_flag(
       "--ignore-extra-samples", o.ignore_extra_samples,
       "Skip detections of samples outside the split or --scenes (e.g. tune on a few scenes of a file)");
-  cmd->add_flag("--no-cache", args->no_cache, "Read the tables even if the ground-truth cache has them");
-  cmd->add_option("--cache-dir", args->cache_dir, "Ground-truth cache folder (as eval --cache-dir)");
-  cmd->callback([args] { run_tune_command(*args); });
+  args->cache.add_to(cmd, "Ground-truth cache folder (as eval --cache-dir)");
+  cmd->callback([args, cmd] {
+    // --scenes replaces the split: a --split given with it would be ignored (as eval refuses it).
+    if (cmd->count("--split") && !args->scenes.empty())
+      throw ConfigError("tune: give either --split or --scenes, not both");
+    run_tune_command(*args);
+  });
 }
 
 }  // namespace scoretrack::app

@@ -51,9 +51,10 @@ struct FrameOrderFlags {
   std::string frames, dataroot, version = "v1.0-trainval", split, scenes;
 
   void add_to(CLI::App* cmd, const std::string& split_help) {
-    cmd->add_option("--frames", frames, "CenterPoint frames_meta.json giving the frame order");
+    auto* file = cmd->add_option("--frames", frames, "CenterPoint frames_meta.json giving the frame order");
     cmd->add_option("--dataroot", dataroot, "nuScenes root (frame order from the tables)");
-    cmd->add_option("--version", version, "Database version folder")->capture_default_str();
+    // The version names a folder of the tables: with --frames no table is read.
+    file->excludes(cmd->add_option("--version", version, "Database version folder")->capture_default_str());
     cmd->add_option("--split", split, split_help);
     cmd->add_option("--scenes", scenes, "Comma-separated scene names instead of --split");
   }

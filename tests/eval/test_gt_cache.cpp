@@ -149,8 +149,9 @@ TEST_F(GtCacheCli, ResultsAreIdenticalWithAndWithoutTheCache) {
   const std::string flag = "--cache-dir " + cache().string();
   EXPECT_NE(eval("cold", flag).find("ground truth cached in"), std::string::npos);
   EXPECT_NE(eval("warm", flag).find("ground truth read from the cache"), std::string::npos);
-  const std::string off = eval("off", flag + " --no-cache");
+  const std::string off = eval("off", "--no-cache");  // --cache-dir with it is refused (CLI test)
   EXPECT_EQ(off.find("cache"), std::string::npos) << off;
+  EXPECT_EQ(entries(), 1u);
   for (const char* f : {"metrics_summary.json", "metrics_details.json"}) {
     const auto plain = metrics(dir.path() / "off" / f);
     ASSERT_GT(plain.size(), 1000u);

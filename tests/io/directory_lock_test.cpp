@@ -46,5 +46,31 @@ TEST(DirectoryLock, AFolderThatExistedOrGotFilesStays) {
   EXPECT_FALSE(std::filesystem::exists(folder / DirectoryLock::kFileName));
 }
 
+TEST(DirectoryReadLock, ReadersShareTheFolderButExcludeAWriterBothWays) {
+  TempDir dir;
+  {
+    const DirectoryReadLock first(dir.path(), "sweep merge");
+    const DirectoryReadLock second(dir.path(), "sweep merge");  // readers do not exclude each other
+    EXPECT_THROW(DirectoryLock(dir.path(), "--out"), ConfigError);
+  }
+  // The last reader removed the lock file; a writer now gets the folder, and keeps readers out.
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / DirectoryLock::kFileName));
+  const DirectoryLock writer(dir.path(), "--out");
+  try {
+    const DirectoryReadLock reader(dir.path(), "sweep merge");
+    ADD_FAILURE() << "a folder being written was locked for reading";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("sweep merge " + dir.path().string()), std::string::npos) << what;
+    EXPECT_NE(what.find("in use by another run"), std::string::npos) << what;
+  }
+}
+
+TEST(DirectoryReadLock, AMissingFolderIsAnErrorAndIsNotCreated) {
+  TempDir dir;
+  EXPECT_THROW(DirectoryReadLock(dir.path() / "missing", "sweep merge"), Error);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "missing"));
+}
+
 }  // namespace
 }  // namespace scoretrack::io

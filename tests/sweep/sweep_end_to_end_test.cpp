@@ -480,5 +480,66 @@ TEST(SweepCommand, TwoSweepsStartedAtOnceOnOneFolderNeverInterleave) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // the header and one line per row
 }
 
+// `sweep merge` reads shards that a sweep may still be writing: a folder in use is refused, and no sweep
+// starts on a folder while a merge reads it.
+TEST(SweepMerge, AShardASweepIsStillWritingIsRefusedAndNothingIsWritten) {
+  const auto dir = fresh_dir("merge_locked");
+  const auto shard = dir / "shard", merged = dir / "merged";
+  ASSERT_EQ(run_cli("sweep " + data_flags() + " --grid decay=0.1 --out " + shard.string()).exit_code, 0);
+  {
+    const io::DirectoryLock running(shard, "--out");  // a sweep still writing the shard
+    const auto r = run_cli("sweep merge " + shard.string() + " --out " + merged.string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("in use by another run"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(shard.string()), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(merged)) << "the merge left its --out behind";
+  }
+  const auto r = run_cli("sweep merge " + shard.string() + " --out " + merged.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_bytes(merged / kResultsJsonl), read_bytes(shard / kResultsJsonl));
+  EXPECT_FALSE(std::filesystem::exists(shard / io::DirectoryLock::kFileName));
+  EXPECT_FALSE(std::filesystem::exists(merged / io::DirectoryLock::kFileName));
+}
+
+TEST(SweepMerge, NoSweepStartsOnAShardWhileAMergeReadsIt) {
+  const auto dir = fresh_dir("merge_reading");
+  const auto shard = dir / "shard";
+  ASSERT_EQ(run_cli("sweep " + data_flags() + " --grid decay=0.1 --out " + shard.string()).exit_code, 0);
+  const auto before = read_bytes(shard / kResultsJsonl);
+  const io::DirectoryReadLock reading(shard, "sweep merge");  // a merge reading the shard
+  const auto r = run_cli("sweep " + data_flags() + " --grid decay=0.1,0.2 --out " + shard.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("in use by another run"), std::string::npos) << r.output;
+  EXPECT_EQ(read_bytes(shard / kResultsJsonl), before);
+}
+
+TEST(SweepMerge, AnOutputFolderThatIsAlsoAnInputIsMergedIntoInPlace) {
+  const auto dir = fresh_dir("merge_in_place");
+  const auto a = dir / "a", b = dir / "b";
+  ASSERT_EQ(
+      run_cli("sweep " + data_flags() + " --grid decay=0.1,0.2 --shard 0/2 --out " + a.string()).exit_code,
+      0);
+  ASSERT_EQ(
+      run_cli("sweep " + data_flags() + " --grid decay=0.1,0.2 --shard 1/2 --out " + b.string()).exit_code,
+      0);
+  const auto r = run_cli("sweep merge " + a.string() + " " + b.string() + " --out " + a.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_results(a).size(), 2u);
+}
+
+TEST(SweepMerge, OptionsOfSweepItselfAreRefusedNotIgnored) {
+  const auto dir = fresh_dir("merge_options");
+  for (const std::string args :
+       {"sweep --jobs 2 merge " + dir.string() + " --out " + (dir / "m").string(),
+        "sweep merge " + dir.string() + " --out " + (dir / "m").string() + " --checkpoint-every 5"}) {
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("was given to sweep, not to merge"), std::string::npos) << args << "\n"
+                                                                                    << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "m")) << args;
+  }
+}
+
 }  // namespace
 }  // namespace scoretrack::sweep
