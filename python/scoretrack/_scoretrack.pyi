@@ -114,14 +114,16 @@ def sweep(
 def simulate(
     out_dir: PathLike,
     *,
-    scenes: int = 10,
+    scenes: Optional[int] = None,
     seed: int = 0,
-    version: str = "v1.0-trainval",
-    split: str = "val",
-    boxes_per_sample: int = 500,
-    difficulty: str = "nuscenes",
-    samples_per_scene: int = 40,
+    version: Optional[str] = None,
+    split: Optional[str] = None,
+    boxes_per_sample: Optional[int] = None,
+    difficulty: Optional[str] = None,
+    samples_per_scene: Optional[int] = None,
     ois: bool = False,
+    centroid_noise_scale: Optional[float] = None,
+    odometry_drift: Optional[float] = None,
 ) -> JsonDict: ...
 
 def presets() -> dict[str, dict[str, str]]:

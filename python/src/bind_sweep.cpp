@@ -2,6 +2,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+#include <utility>
+
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "log_sink.hpp"
@@ -58,36 +61,59 @@ py::list sweep(py::handle detections, py::handle dataroot, py::handle grid, cons
   return out;
 }
 
-py::dict simulate(py::handle out_dir, long long scenes, long long seed, const std::string& version,
-                  const std::string& split, long long boxes_per_sample, const std::string& difficulty,
-                  long long samples_per_scene, bool ois) {
+// Each argument is None when not given: ois=True refuses the ones it would ignore, as `simulate --ois` does.
+py::dict simulate(py::handle out_dir, std::optional<long long> scenes, long long seed,
+                  std::optional<std::string> version, std::optional<std::string> split,
+                  std::optional<long long> boxes_per_sample, std::optional<std::string> difficulty,
+                  std::optional<long long> samples_per_scene, bool ois,
+                  std::optional<double> centroid_noise_scale, std::optional<double> odometry_drift) {
   sync_log_level();
-  if (scenes <= 0) throw ConfigError("scenes must be positive");
-  if (samples_per_scene <= 0) throw ConfigError("samples_per_scene must be positive");
   if (seed < 0) throw ConfigError("seed must not be negative");
-  if (boxes_per_sample < 0) throw ConfigError("boxes_per_sample must not be negative");
-  const auto d = sim::parse_difficulty(difficulty);
-  if (!d) throw ConfigError("difficulty must be easy, nuscenes or hard, got " + in_quotes(difficulty));
-  sim::SimulateOptions options;
-  options.out_dir = path_arg(out_dir, "out_dir");
-  options.scenes = static_cast<std::size_t>(scenes);
-  options.seed = static_cast<std::uint64_t>(seed);
-  options.version = version;
-  options.split = split;
-  options.boxes_per_sample = static_cast<std::size_t>(boxes_per_sample);
-  options.difficulty = *d;
-  options.samples_per_scene = static_cast<std::size_t>(samples_per_scene);
-  io::check_output_directory(options.out_dir, "out_dir");
+  const std::string out = path_arg(out_dir, "out_dir");
   py::dict summary;
   if (ois) {
+    const std::pair<const char*, bool> ignored[] = {
+        {"scenes", scenes.has_value()},         {"version", version.has_value()},
+        {"split", split.has_value()},           {"boxes_per_sample", boxes_per_sample.has_value()},
+        {"difficulty", difficulty.has_value()}, {"samples_per_scene", samples_per_scene.has_value()}};
+    for (const auto& [name, given] : ignored)
+      if (given)
+        throw ConfigError(concat("simulate: ", name,
+                                 " has no effect with ois=True (its arguments are seed, centroid_noise_scale "
+                                 "and odometry_drift)"));
+    persist::OisSimulationOptions ois_options;
+    if (centroid_noise_scale) ois_options.centroid_noise_scale = *centroid_noise_scale;
+    if (odometry_drift) ois_options.odometry_drift = *odometry_drift;
+    persist::validate(ois_options);
+    io::check_output_directory(out, "out_dir");
     {
       py::gil_scoped_release release;
-      std::filesystem::create_directories(options.out_dir);
-      persist::simulate_ois(options.out_dir, options.seed);
+      std::filesystem::create_directories(out);
+      persist::simulate_ois(out, static_cast<std::uint64_t>(seed), ois_options);
     }
-    summary["out_dir"] = options.out_dir.string();
+    summary["out_dir"] = out;
     return summary;
   }
+  if (centroid_noise_scale || odometry_drift)
+    throw ConfigError("simulate: centroid_noise_scale and odometry_drift need ois=True");
+  sim::SimulateOptions options;
+  const long long n = scenes.value_or(10), per_scene = samples_per_scene.value_or(40),
+                  boxes = boxes_per_sample.value_or(500);
+  if (n <= 0) throw ConfigError("scenes must be positive");
+  if (per_scene <= 0) throw ConfigError("samples_per_scene must be positive");
+  if (boxes < 0) throw ConfigError("boxes_per_sample must not be negative");
+  const std::string level = difficulty.value_or("nuscenes");
+  const auto d = sim::parse_difficulty(level);
+  if (!d) throw ConfigError("difficulty must be easy, nuscenes or hard, got " + in_quotes(level));
+  options.out_dir = out;
+  options.scenes = static_cast<std::size_t>(n);
+  options.seed = static_cast<std::uint64_t>(seed);
+  options.version = version.value_or("v1.0-trainval");
+  options.split = split.value_or("val");
+  options.boxes_per_sample = static_cast<std::size_t>(boxes);
+  options.difficulty = *d;
+  options.samples_per_scene = static_cast<std::size_t>(per_scene);
+  io::check_output_directory(options.out_dir, "out_dir");
   sim::SimulateSummary s;
   {
     py::gil_scoped_release release;
@@ -125,14 +151,21 @@ metrics (the 17 mean metrics, None where undefined), amota and mota per class, w
 also extra_metrics ({"label_metrics": {"hota": {class: v}, "idf1": {class: v}}, "hota": v, ..., "idfn": v}),
 config. Rank them with e.g. max(rows, key=lambda r: r["extra_metrics"]["hota"]).)doc");
 
-  m.def("simulate", &simulate, py::arg("out_dir"), py::kw_only(), py::arg("scenes") = 10, py::arg("seed") = 0,
-        py::arg("version") = "v1.0-trainval", py::arg("split") = "val", py::arg("boxes_per_sample") = 500,
-        py::arg("difficulty") = "nuscenes", py::arg("samples_per_scene") = 40, py::arg("ois") = false,
+  m.def("simulate", &simulate, py::arg("out_dir"), py::kw_only(), py::arg("scenes") = py::none(),
+        py::arg("seed") = 0, py::arg("version") = py::none(), py::arg("split") = py::none(),
+        py::arg("boxes_per_sample") = py::none(), py::arg("difficulty") = py::none(),
+        py::arg("samples_per_scene") = py::none(), py::arg("ois") = false,
+        py::arg("centroid_noise_scale") = py::none(), py::arg("odometry_drift") = py::none(),
         R"doc(Write a synthetic nuScenes database, detections and frames_meta.json, as `scoretrack simulate`.
 
-Same parameters and output as the command (byte-identical for a seed); ois=True writes the Object
-Integrity Score experiment instead. Returns a summary dict (scenes, samples, instances, annotations,
-detections, bytes_written).)doc");
+Same parameters and output as the command (byte-identical for a seed); an argument left None takes the
+command's default (scenes 10, version "v1.0-trainval", split "val", boxes_per_sample 500, difficulty
+"nuscenes", samples_per_scene 40). Returns a summary dict (scenes, samples, instances, annotations,
+detections, bytes_written).
+
+ois=True writes the Object Integrity Score experiment instead (`simulate --ois`): it takes seed,
+centroid_noise_scale (default 1) and odometry_drift (default 0.002 m); any of the other arguments given
+with it is refused (ConfigError), as are the two OIS arguments without it. Returns {"out_dir"}.)doc");
 }
 
 }  // namespace scoretrack::python
