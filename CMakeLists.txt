@@ -73,6 +73,8 @@ install(FILES ${SCORETRACK_PRESET_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/sc
 install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/render_curves.py ${CMAKE_SOURCE_DIR}/scripts/render_scene.py
                  ${CMAKE_SOURCE_DIR}/scripts/plot_sweep.py ${CMAKE_SOURCE_DIR}/scripts/plot_detector_stats.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/scoretrack/scripts)
+# The interpreter rule those scripts import from their own folder.
+install(FILES ${CMAKE_SOURCE_DIR}/scripts/plotting_interpreter.py DESTINATION ${CMAKE_INSTALL_DATADIR}/scoretrack/scripts)
 set(SCORETRACK_COMPLETION ${CMAKE_BINARY_DIR}/completion/scoretrack)
 add_custom_command(OUTPUT ${SCORETRACK_COMPLETION}
                    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/completion

@@ -76,12 +76,15 @@ class CMakeBuild(build_ext):
 
 class BuildPy(build_py):
     # scripts/render_curves.py (the CLI's `eval --render-curves`) goes into the package as
-    # scoretrack._render_curves, for TrackingEval.main(render_curves=True): one copy of the plotting code.
+    # scoretrack._render_curves, for TrackingEval.main(render_curves=True), with the interpreter rule it
+    # imports as scoretrack._plotting_interpreter: one copy of the plotting code.
     def run(self) -> None:
         super().run()
-        target = Path(self.build_lib) / "scoretrack" / "_render_curves.py"
-        target.parent.mkdir(parents=True, exist_ok=True)
-        self.copy_file(str(ROOT / "scripts" / "render_curves.py"), str(target))
+        package = Path(self.build_lib) / "scoretrack"
+        package.mkdir(parents=True, exist_ok=True)
+        for source, name in (("render_curves.py", "_render_curves.py"),
+                             ("plotting_interpreter.py", "_plotting_interpreter.py")):
+            self.copy_file(str(ROOT / "scripts" / source), str(package / name))
 
 
 setup(

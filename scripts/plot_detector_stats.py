@@ -8,36 +8,11 @@ Debian's python3-matplotlib is), else the interpreter that started it.
 """
 import json
 import os
-import shutil
 import sys
 
 
-# The interpreter rule of scoretrack's plotting scripts, the one `scoretrack eval --render-curves` and
-# `scoretrack render` apply: $SCORETRACK_PYTHON, else /usr/bin/python3 (Debian's python3-matplotlib belongs
-# to it), else the interpreter that started the script. The same in plot_sweep.py, render_curves.py,
-# render_scene.py and plot_detector_stats.py, so each still runs on its own.
-def scoretrack_python():
-    want = os.environ.get("SCORETRACK_PYTHON") or ("/usr/bin/python3" if os.access("/usr/bin/python3", os.X_OK) else "")
-    return (shutil.which(want) or want) if want else sys.executable
-
-
-def run_under_scoretrack_python():
-    """Started by another interpreter (pyenv's, conda's `python3` on the PATH): runs again under the rule's."""
-    want = scoretrack_python()
-    if os.path.abspath(want) != os.path.abspath(sys.executable) and os.environ.get("SCORETRACK_PYTHON_REEXEC") != want:
-        os.environ["SCORETRACK_PYTHON_REEXEC"] = want
-        os.execv(want, [want] + sys.argv)
-
-
-def matplotlib_missing(script):
-    """The error message: names the interpreter and the install command that gives it matplotlib."""
-    exe = sys.executable
-    if os.path.abspath(exe) == "/usr/bin/python3" or os.path.realpath(exe).startswith("/usr/bin/python3"):
-        how = "apt-get install python3-matplotlib"
-    else:
-        how = ("%s -m pip install matplotlib, or set SCORETRACK_PYTHON to an interpreter that has it "
-               "(unset, /usr/bin/python3 is used, for which: apt-get install python3-matplotlib)" % exe)
-    return "%s: matplotlib is missing for %s; install it with: %s" % (script, exe, how)
+# The interpreter rule, shared by the plotting scripts (plotting_interpreter.py beside this file).
+from plotting_interpreter import matplotlib_missing, run_under_scoretrack_python
 
 
 def main():

@@ -25,21 +25,25 @@ cp -r "$root/data_samples/." "$scratch/data/"
 (cd "$root" && "$build/scoretrack" -q persist --input "$scratch/data/ois/ois_frames.json" \
   --config configs/ois-clean.json --output "$scratch/ref/map.json")
 
+# Runs the shell command $1 with the checkout hidden.
+hidden() {
+  if unshare --mount true 2>/dev/null; then
+    unshare --mount bash -c "mount -t tmpfs none '$root' && $1"
+  else
+    echo "test_install: no mount namespace here; the checkout stays visible" >&2
+    bash -c "$1"
+  fi
+}
+
 # Runs the installed command $1 on the copy of the samples, in a scratch folder, with the checkout hidden.
 check() {  # label command
   local label=$1 cmd=$2 out=$scratch/out-$1
   mkdir -p "$out"
-  local job="cd '$out' && mkdir -p ois-clean scoretrack \
+  # (the folders ois-clean/ and scoretrack/ beside the outputs must not shadow the presets)
+  hidden "cd '$out' && mkdir -p ois-clean scoretrack \
     && '$cmd' --version && '$cmd' -q track --detections '$scratch/data/detections.json' \
        --dataroot '$scratch/data' --split val --config scoretrack --output tracks.json \
     && '$cmd' -q persist --input '$scratch/data/ois/ois_frames.json' --config ois-clean --output map.json"
-  # (the folders ois-clean/ and scoretrack/ beside the outputs must not shadow the presets)
-  if unshare --mount true 2>/dev/null; then
-    unshare --mount bash -c "mount -t tmpfs none '$root' && $job"
-  else
-    echo "test_install: no mount namespace here; the checkout stays visible" >&2
-    bash -c "$job"
-  fi
   cmp "$out/tracks.json" "$scratch/ref/tracks.json"
   cmp "$out/map.json" "$scratch/ref/map.json"
   echo "test_install: $label: track --config scoretrack and persist --config ois-clean equal the checkout's"
@@ -52,6 +56,12 @@ test -f "$scratch/moved-prefix/share/scoretrack/scripts/render_curves.py"
 test -f "$scratch/moved-prefix/share/scoretrack/configs/scoretrack.json"
 test -f "$scratch/moved-prefix/share/bash-completion/completions/scoretrack"
 check cmake-install "$scratch/moved-prefix/bin/scoretrack"
+# Each installed plotting script imports the interpreter rule (plotting_interpreter.py) from its own folder
+# (which a script's run puts first on sys.path, as PYTHONPATH does here).
+for script in render_curves render_scene plot_sweep plot_detector_stats; do
+  hidden "cd '$scratch' && PYTHONPATH='$scratch/moved-prefix/share/scoretrack/scripts' ${PYTHON:-python3} -c 'import $script'"
+done
+echo "test_install: cmake-install: the plotting scripts import their interpreter rule from the prefix"
 
 # 2. The .deb.
 if [[ $(id -u) -eq 0 ]] && command -v apt-get >/dev/null; then
@@ -80,6 +90,8 @@ SH
   chmod +x "$scratch/pip-scoretrack"
   check pip "$scratch/pip-scoretrack"
   (cd "$scratch" && PYTHONPATH=$site ${PYTHON:-python3} -m scoretrack presets >/dev/null)
+  # TrackingEval.main(render_curves=True)'s module, with the interpreter rule it imports from the package.
+  (cd "$scratch" && PYTHONPATH=$site ${PYTHON:-python3} -c 'import scoretrack._render_curves')
   set +e
   (cd "$scratch" && PYTHONPATH=$site ${PYTHON:-python3} -m scoretrack trak 2>/dev/null)
   rc=$?
