@@ -10,6 +10,7 @@
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/tracking/kalman/assignment_solver.hpp"
 #include "scoretrack/tracking/kalman/association_cost.hpp"
+#include "scoretrack/tracking/kalman/motion_model_registry.hpp"
 
 namespace scoretrack::tracking::kalman {
 namespace {

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "scoretrack/tracking/kalman/bev_box.hpp"
+#include "scoretrack/tracking/kalman/motion_model_registry.hpp"
 #include "scoretrack/tracking/kalman/preprocess.hpp"
 #include "scoretrack/tracking/kalman/two_stage_association.hpp"
 

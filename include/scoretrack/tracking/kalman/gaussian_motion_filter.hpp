@@ -1,7 +1,8 @@
 #pragma once
 // What the filters of the motion models share: a Gaussian state with the centre (x, y) first, the noise,
 // the velocity switch, and the model that starts a filter from its first measurement. A motion model is
-// then its filter's initial_state, predict and update, and one row of the registry in motion_model.cpp.
+// then its filter's initial_state, predict and update, and one row of the registry in
+// motion_model_registry.cpp.
 #include <memory>
 #include <utility>
 

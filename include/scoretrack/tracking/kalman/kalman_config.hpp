@@ -13,7 +13,7 @@
 namespace scoretrack::tracking::kalman {
 
 struct ClassParams {
-  std::string motion = "cv";    // motion model name (motion_model.hpp)
+  std::string motion = "cv";    // motion model name (motion_model_registry.hpp)
   std::string cost = "centre";  // association cost name (association_cost.hpp)
   double gate = 2.0;            // a pair is allowed when cost <= gate (the cost's own unit)
   double search_radius = 5.0;   // m: pairs whose centres are farther apart are never scored

@@ -1,12 +1,9 @@
 #pragma once
 // Motion models of the Kalman tracker. A MotionModel (one per class, holding that class's noise) starts a
 // MotionFilter for each new tracklet; the filter owns the tracklet's state estimate. A new model is a new
-// pair of classes registered by name in motion_model.cpp; the tracker only sees these interfaces.
+// pair of classes registered by name in motion_model_registry.cpp; the tracker only sees these interfaces.
 #include <Eigen/Core>
 #include <memory>
-#include <string>
-#include <string_view>
-#include <vector>
 
 namespace scoretrack::tracking::kalman {
 
@@ -47,13 +44,6 @@ class MotionModel {
   virtual ~MotionModel() = default;
   virtual std::unique_ptr<MotionFilter> start(const Measurement& first) const = 0;
 };
-
-// `use_velocity`: the detector's velocity is a measurement (and the birth velocity); otherwise only the
-// centre (and heading) are measured and a tracklet is born at rest with a wide velocity prior.
-std::unique_ptr<MotionModel> make_motion_model(std::string_view name, const MotionNoise& noise,
-                                               bool use_velocity);
-// Names make_motion_model accepts.
-std::vector<std::string> motion_model_names();
 
 // The velocity prior of a tracklet born without a velocity measurement (m/s).
 inline constexpr double kUnmeasuredVelocityStd = 10.0;

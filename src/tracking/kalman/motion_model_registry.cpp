@@ -1,4 +1,4 @@
-#include "scoretrack/tracking/kalman/motion_model.hpp"
+#include "scoretrack/tracking/kalman/motion_model_registry.hpp"
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
