@@ -33,8 +33,8 @@ tracking::TrackerConfig fuse_config(const FuseArgs& a) {
   if (!a.config.empty()) c = tracking::load_config(a.config);  // a file, or else a preset name
   if (!c.fusion) {
     // Two finished tracking submissions: main.py's fusion defaults, the second file's own ids kept.
-    c.fusion = fusion::FusionConfig{};
-    c.fusion->relink = fusion::Relinking::none;
+    c.fusion = tracking::FusionConfig{};
+    c.fusion->relink = tracking::Relinking::none;
   }
   if (!a.output_classes.empty()) tracking::set_parameter(c, "output_classes", a.output_classes);
   if (!a.max_boxes.empty()) tracking::set_parameter(c, "max_boxes_per_sample", a.max_boxes);
@@ -56,7 +56,7 @@ void run_fuse(const FuseArgs& a, const CLI::App* cmd) {
     nlohmann::json j;
     j["output_classes"] = tracking::to_json(config)["output_classes"];
     j["max_boxes_per_sample"] = config.max_boxes_per_sample;
-    j["fusion"] = fusion::to_json(*config.fusion);
+    j["fusion"] = tracking::to_json(*config.fusion);
     // Without --output only the config is printed: what the run would read is ignored.
     if (a.output.empty()) {
       refuse_given(cmd,
@@ -91,7 +91,7 @@ void run_fuse(const FuseArgs& a, const CLI::App* cmd) {
                  stats.fusion.boxes_dropped_over_limit, stats.fusion.samples_over_limit,
                  config.max_boxes_per_sample);
   spdlog::info("fused {} frames ({}): {} boxes in {} tracks -> {} ({:.2f} s)", stats.fusion.frames,
-               fusion::method_name(config.fusion->method), stats.fusion.boxes_written, stats.fusion.tracks,
+               tracking::method_name(config.fusion->method), stats.fusion.boxes_written, stats.fusion.tracks,
                a.output, seconds);
 }
 

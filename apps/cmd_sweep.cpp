@@ -18,7 +18,6 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/eval/eval_config.hpp"
-#include "scoretrack/fusion/fusion_config.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/directory_lock.hpp"
 #include "scoretrack/sweep/memory_budget.hpp"
@@ -26,6 +25,7 @@
 #include "scoretrack/sweep/results_files.hpp"
 #include "scoretrack/sweep/sweep_inputs.hpp"
 #include "scoretrack/sweep/sweep_runner.hpp"
+#include "scoretrack/tracking/fusion_config.hpp"
 
 namespace scoretrack::app {
 namespace {
@@ -129,7 +129,7 @@ void run_sweep(const SweepArgs& a) {
   tracking::TrackerConfig base;
   if (!a.config.empty()) base = tracking::load_config(a.config);  // a preset name or a file
   // As `track --fuse`: camera tracklets with a config without a fusion stage fuse with main.py's defaults.
-  if (!a.fuse.empty() && !base.fusion) base.fusion = fusion::FusionConfig{};
+  if (!a.fuse.empty() && !base.fusion) base.fusion = tracking::FusionConfig{};
   std::vector<sweep::GridAxis> axes;
   if (!a.grid_file.empty()) axes = sweep::load_grid_file(a.grid_file);
   for (const auto& g : a.grids) axes.push_back(sweep::parse_axis(g));

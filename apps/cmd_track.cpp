@@ -70,7 +70,7 @@ tracking::TrackerConfig effective_config(const TrackArgs& a) {
     tracking::set_parameter(c, name, value);
   }
   a.fusion.apply(c);
-  if (!a.fuse.empty() && !c.fusion) c.fusion = fusion::FusionConfig{};  // main.py's defaults
+  if (!a.fuse.empty() && !c.fusion) c.fusion = tracking::FusionConfig{};  // main.py's defaults
   tracking::validate_runnable(c);
   return c;
 }
@@ -100,7 +100,7 @@ void run_track_and_fuse(const TrackArgs& a, const tracking::TrackerConfig& confi
   spdlog::info(
       "tracked and fused {} frames in {} scenes ({}): {} detections and {} camera boxes in, {} boxes in {} "
       "tracks out -> {} ({:.2f} s)",
-      stats.tracking.frames, stats.tracking.scenes, fusion::method_name(config.fusion->method),
+      stats.tracking.frames, stats.tracking.scenes, tracking::method_name(config.fusion->method),
       stats.tracking.detections_read, stats.fusion.second_boxes_read, stats.fusion.boxes_written,
       stats.fusion.tracks, a.output, seconds);
 }

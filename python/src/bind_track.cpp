@@ -81,7 +81,7 @@ py::dict track_and_fuse(tracking::TrackerConfig cfg, py::handle detections, py::
   if (!detections_path || !camera_path)
     throw ConfigError(
         "with camera=, give detections and camera as file paths (the fusion stage reads files)");
-  if (!cfg.fusion) cfg.fusion = fusion::FusionConfig{};  // main.py's defaults, as `track --fuse` does
+  if (!cfg.fusion) cfg.fusion = tracking::FusionConfig{};  // main.py's defaults, as `track --fuse` does
   fusion::FusionRunOptions options;
   options.ignore_extra_samples = track_options.ignore_extra_samples;
   options.meta_overrides = track_options.meta_overrides;

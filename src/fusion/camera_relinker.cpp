@@ -6,7 +6,7 @@
 
 namespace scoretrack::fusion {
 
-CameraRelinker::CameraRelinker(const FusionConfig& config) : config_(config) {
+CameraRelinker::CameraRelinker(const tracking::FusionConfig& config) : config_(config) {
   // The relinking is a PairMatcher problem with unscaled gates: v_min = v_max = 1 makes every factor 1.
   config_.max_distance = config.relink_max_distance;
   config_.matching = config.relink_matching;

@@ -9,7 +9,7 @@ namespace {
 
 // fusion.py 212-222 and 272-294.
 struct Scores {
-  const FusionConfig& config;
+  const tracking::FusionConfig& config;
   double matched(const Box& b1, const Box& b2) const {
     double s1 = b1.score, s2 = b2.score;
     if (!config.star) {  // fusion.py 212-214: the decays on matched pairs unless star
@@ -26,7 +26,7 @@ struct Scores {
 
 class CbmotFusion final : public FusionMethod {
  public:
-  explicit CbmotFusion(const FusionConfig& c) : config_(c), matcher_(c) {}
+  explicit CbmotFusion(const tracking::FusionConfig& c) : config_(c), matcher_(c) {}
 
   void reset_scene() override { log_.reset(); }  // main.py 204: fusion.reset_id_log()
 
@@ -36,7 +36,7 @@ class CbmotFusion final : public FusionMethod {
   }
 
  private:
-  FusionConfig config_;
+  tracking::FusionConfig config_;
   PairMatcher matcher_;
   CommonIdLog log_;
   std::vector<unsigned char> matched_second_;
@@ -44,7 +44,7 @@ class CbmotFusion final : public FusionMethod {
 
 }  // namespace
 
-std::unique_ptr<FusionMethod> make_cbmot_fusion(const FusionConfig& config) {
+std::unique_ptr<FusionMethod> make_cbmot_fusion(const tracking::FusionConfig& config) {
   return std::make_unique<CbmotFusion>(config);
 }
 

@@ -3,13 +3,13 @@
 
 namespace scoretrack::fusion {
 
-std::unique_ptr<FusionMethod> make_fusion_method(const FusionConfig& config) {
+std::unique_ptr<FusionMethod> make_fusion_method(const tracking::FusionConfig& config) {
   switch (config.method) {
-    case FusionMethodKind::cbmot:
+    case tracking::FusionMethodKind::cbmot:
       return make_cbmot_fusion(config);
-    case FusionMethodKind::union_max:
+    case tracking::FusionMethodKind::union_max:
       return make_union_max_fusion(config);
-    case FusionMethodKind::intersection:
+    case tracking::FusionMethodKind::intersection:
       return make_intersection_fusion(config);
   }
   return make_cbmot_fusion(config);

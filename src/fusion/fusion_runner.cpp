@@ -36,7 +36,8 @@ std::string fused_meta_json(const std::map<std::string, bool>& overrides) {
   return meta_text(meta);
 }
 
-FusionRunStats track_and_fuse_file(const tracking::TrackerConfig& tracker, const FusionConfig& fusion,
+FusionRunStats track_and_fuse_file(const tracking::TrackerConfig& tracker,
+                                   const tracking::FusionConfig& fusion,
                                    const std::filesystem::path& detections,
                                    const std::filesystem::path& camera, const std::vector<io::Frame>& frames,
                                    const std::filesystem::path& output, const FusionRunOptions& options) {
@@ -75,7 +76,7 @@ FusionRunStats track_and_fuse_file(const tracking::TrackerConfig& tracker, const
   return stats;
 }
 
-FusionRunStats fuse_files(const FusionConfig& fusion, const std::filesystem::path& first_path,
+FusionRunStats fuse_files(const tracking::FusionConfig& fusion, const std::filesystem::path& first_path,
                           const std::filesystem::path& second_path, const std::vector<io::Frame>& frames,
                           const std::filesystem::path& output, const FusionRunOptions& options) {
   validate(fusion);

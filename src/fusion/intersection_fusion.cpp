@@ -11,7 +11,7 @@ namespace {
 
 class IntersectionFusion final : public FusionMethod {
  public:
-  explicit IntersectionFusion(const FusionConfig& c) : matcher_(c) {}
+  explicit IntersectionFusion(const tracking::FusionConfig& c) : matcher_(c) {}
   void reset_scene() override { log_.reset(); }
 
   void fuse(const FusionFrame& f, std::vector<FusedBox>& out) override {
@@ -35,7 +35,7 @@ class IntersectionFusion final : public FusionMethod {
 
 }  // namespace
 
-std::unique_ptr<FusionMethod> make_intersection_fusion(const FusionConfig& config) {
+std::unique_ptr<FusionMethod> make_intersection_fusion(const tracking::FusionConfig& config) {
   return std::make_unique<IntersectionFusion>(config);
 }
 

@@ -8,7 +8,7 @@
 
 namespace scoretrack::fusion {
 
-double velocity_gate_factor(double speed, double median, const FusionConfig& c) {
+double velocity_gate_factor(double speed, double median, const tracking::FusionConfig& c) {
   if (median == 0) return speed == 0 ? 1.0 : c.v_max;
   // np.clip(a, a_min, a_max) is minimum(maximum(a, a_min), a_max).
   return std::min(std::max(std::pow(speed / median, c.v_weight), c.v_min), c.v_max);
@@ -139,7 +139,7 @@ const std::vector<int>& PairMatcher::match(const FusionFrame& frame) {
   taken_.assign(frame.second.size(), 0);
   if (frame.first.empty() || frame.second.empty()) return first_to_second_;
   collect_allowed(frame);
-  if (config_.matching == PairMatching::greedy)
+  if (config_.matching == tracking::PairMatching::greedy)
     greedy();
   else
     hungarian();

@@ -5,7 +5,7 @@
 
 namespace scoretrack::fusion {
 
-SceneFusion::SceneFusion(const FusionConfig& config, std::size_t max_boxes_per_sample,
+SceneFusion::SceneFusion(const tracking::FusionConfig& config, std::size_t max_boxes_per_sample,
                          const std::vector<io::Frame>& frames, SecondSource second, FusedSink sink)
     : config_(config),
       limit_(max_boxes_per_sample),
@@ -38,7 +38,7 @@ void SceneFusion::flush_scene() {
     second_frame_.clear();
     second_(index, second_frame_);
     stats_.second_boxes_read += second_frame_.size();
-    if (config_.relink == Relinking::cbmot) relinker_.relink(second_frame_);
+    if (config_.relink == tracking::Relinking::cbmot) relinker_.relink(second_frame_);
     fused_.clear();
     method_->fuse({first, second_frame_, &medians_}, fused_);
     emit(index, fused_);

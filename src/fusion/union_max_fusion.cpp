@@ -20,7 +20,7 @@ struct Scores {
 
 class UnionMaxFusion final : public FusionMethod {
  public:
-  explicit UnionMaxFusion(const FusionConfig& c) : matcher_(c) {}
+  explicit UnionMaxFusion(const tracking::FusionConfig& c) : matcher_(c) {}
   void reset_scene() override { log_.reset(); }
 
   void fuse(const FusionFrame& f, std::vector<FusedBox>& out) override {
@@ -36,7 +36,7 @@ class UnionMaxFusion final : public FusionMethod {
 
 }  // namespace
 
-std::unique_ptr<FusionMethod> make_union_max_fusion(const FusionConfig& config) {
+std::unique_ptr<FusionMethod> make_union_max_fusion(const tracking::FusionConfig& config) {
   return std::make_unique<UnionMaxFusion>(config);
 }
 

@@ -108,7 +108,7 @@ std::optional<TrackerConfig> preset(std::string_view name) {
   if (name == "cbmot-fusion") {
     // CBMOT's Results.sh line 4: line 3's tracker, then the fusion with the camera tracklets (--star True).
     c = *preset("cbmot-score");
-    c.fusion = fusion::cbmot_fusion_preset();
+    c.fusion = tracking::cbmot_fusion_preset();
     return c;
   }
   if (name == "cbmot-count" || name == "cbmot-score") {
@@ -237,7 +237,7 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
       if (v.is_null())
         c.fusion.reset();
       else
-        c.fusion = fusion::apply_fusion_json(c.fusion.value_or(fusion::FusionConfig{}), v, source);
+        c.fusion = tracking::apply_fusion_json(c.fusion.value_or(tracking::FusionConfig{}), v, source);
     } else {
       bad(source, key, "unknown parameter");
     }
@@ -358,7 +358,7 @@ nlohmann::json to_json(const TrackerConfig& c) {
     j["tracker"] = c.tracker == TrackerKind::kalman ? "kalman" : "point";
     j["kalman"] = kalman::to_json(c.kalman, c.tracked_classes);
   }
-  if (c.fusion) j["fusion"] = fusion::to_json(*c.fusion);
+  if (c.fusion) j["fusion"] = tracking::to_json(*c.fusion);
   if (!c.per_class.empty()) {
     nlohmann::json per_class = nlohmann::json::object();
     for (const auto& e : c.per_class) {

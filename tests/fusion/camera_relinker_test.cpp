@@ -16,7 +16,7 @@ std::vector<std::int64_t> ids(const std::vector<SecondTracklet>& f) {
 }
 
 TEST(CameraRelinker, NumbersTheFirstFrameAndLinksOnPlainDistanceWithCenterPointGates) {
-  CameraRelinker r(cbmot_fusion_preset());
+  CameraRelinker r(tracking::cbmot_fusion_preset());
   r.reset_scene();
   // Lines 155-162: the scene's first frame numbers its boxes 1, 2, 3 in file order (file ids ignored).
   std::vector<SecondTracklet> f1{camera(0, 0, 0.5, 77), camera(10, 0, 0.5, 77),
@@ -32,7 +32,7 @@ TEST(CameraRelinker, NumbersTheFirstFrameAndLinksOnPlainDistanceWithCenterPointG
 }
 
 TEST(CameraRelinker, GreedyRowsAreTheCurrentFrameInFileOrder) {
-  CameraRelinker r(cbmot_fusion_preset());
+  CameraRelinker r(tracking::cbmot_fusion_preset());
   r.reset_scene();
   std::vector<SecondTracklet> f1{camera(0, 0, 0.5, 0), camera(3, 0, 0.5, 0)};
   r.relink(f1);
@@ -43,7 +43,7 @@ TEST(CameraRelinker, GreedyRowsAreTheCurrentFrameInFileOrder) {
 }
 
 TEST(CameraRelinker, AnEmptyFrameBreaksEveryLinkAndScenesRestartAtOne) {
-  CameraRelinker r(cbmot_fusion_preset());
+  CameraRelinker r(tracking::cbmot_fusion_preset());
   r.reset_scene();
   std::vector<SecondTracklet> f1{camera(0, 0, 0.5, 0)};
   r.relink(f1);
@@ -59,8 +59,8 @@ TEST(CameraRelinker, AnEmptyFrameBreaksEveryLinkAndScenesRestartAtOne) {
 }
 
 TEST(CameraRelinker, HungarianRelinkingIsAnOptimalAssignment) {
-  FusionConfig c = cbmot_fusion_preset();
-  c.relink_matching = PairMatching::hungarian;
+  tracking::FusionConfig c = tracking::cbmot_fusion_preset();
+  c.relink_matching = tracking::PairMatching::hungarian;
   CameraRelinker r(c);
   r.reset_scene();
   std::vector<SecondTracklet> f1{camera(0, 0, 0.5, 0), camera(3, 0, 0.5, 0)};
@@ -70,7 +70,7 @@ TEST(CameraRelinker, HungarianRelinkingIsAnOptimalAssignment) {
   std::vector<SecondTracklet> f2{camera(1.6, 0, 0.5, 0), camera(6.5, 0, 0.5, 0)};
   r.relink(f2);
   EXPECT_EQ(ids(f2), (std::vector<std::int64_t>{1, 2}));
-  CameraRelinker g(cbmot_fusion_preset());
+  CameraRelinker g(tracking::cbmot_fusion_preset());
   g.reset_scene();
   std::vector<SecondTracklet> g1{camera(0, 0, 0.5, 0), camera(3, 0, 0.5, 0)};
   g.relink(g1);

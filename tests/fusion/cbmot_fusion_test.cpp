@@ -11,8 +11,8 @@ namespace {
 using testing::camera;
 using testing::lidar;
 
-FusionConfig line4() {
-  FusionConfig c = cbmot_fusion_preset();
+tracking::FusionConfig line4() {
+  tracking::FusionConfig c = tracking::cbmot_fusion_preset();
   c.v_min = c.v_max = 1.0;  // unscaled gates in these frames
   return c;
 }
@@ -40,7 +40,7 @@ TEST(CbmotFusion, MatchedPairTakesTheLidarBoxAndTheMultiplicationScore) {
 }
 
 TEST(CbmotFusion, WithoutStarTheDecaysApplyToMatchedPairsToo) {
-  FusionConfig c = line4();
+  tracking::FusionConfig c = line4();
   c.star = false;  // fusion.py 212-214 (main.py's default --star is False)
   auto m = make_cbmot_fusion(c);
   m->reset_scene();
@@ -82,7 +82,7 @@ TEST(CbmotFusion, UnmatchedCameraBoxesWriteTheirDetectionName) {
 }
 
 TEST(CbmotFusion, AMatchedPairBelowTheThresholdDropsBothBoxes) {
-  FusionConfig c = line4();
+  tracking::FusionConfig c = line4();
   c.deletion_threshold = 0.9;
   auto m = make_cbmot_fusion(c);
   m->reset_scene();

@@ -11,14 +11,14 @@ namespace {
 using testing::camera;
 using testing::lidar;
 
-FusionConfig flat_gates() {
-  FusionConfig c;
+tracking::FusionConfig flat_gates() {
+  tracking::FusionConfig c;
   c.v_min = c.v_max = 1.0;  // gate factor 1
   return c;
 }
 
 TEST(VelocityGateFactor, FollowsFusionPyLines87To92) {
-  FusionConfig c;  // v_min 0.4, v_max 1.9, v_weight 0.8
+  tracking::FusionConfig c;  // v_min 0.4, v_max 1.9, v_weight 0.8
   // fusion.py 88-89: a median of 0 gives 1 for a standing tracklet and v_max for a moving one.
   EXPECT_EQ(velocity_gate_factor(0.0, 0.0, c), 1.0);
   EXPECT_EQ(velocity_gate_factor(0.5, 0.0, c), 1.9);
@@ -34,8 +34,8 @@ TEST(PairMatcher, GreedyServesFirstTrackletsInListOrderNotByGlobalMinimum) {
   const std::vector<SecondTracklet> second{camera(1.1, 0, 0.5, 1), camera(-2.0, 0, 0.5, 2)};
   PairMatcher m(flat_gates());
   EXPECT_EQ(m.match({first, second, nullptr}), (std::vector<int>{0, 1}));  // 1.1 + 3.0 m
-  FusionConfig h = flat_gates();
-  h.matching = PairMatching::hungarian;
+  tracking::FusionConfig h = flat_gates();
+  h.matching = tracking::PairMatching::hungarian;
   PairMatcher opt(h);
   EXPECT_EQ(opt.match({first, second, nullptr}), (std::vector<int>{1, 0}));  // 2.0 + 0.1 m
 }
@@ -60,7 +60,7 @@ TEST(PairMatcher, GateScalesWithSpeedAgainstTheSceneMedianOfClassAndAttribute) {
   SpeedMedians medians;
   medians.add(ObjectClass::car, BoxAttribute::vehicle_moving, 5.0);
   medians.finish();
-  FusionConfig c;  // 0.4 .. 1.9, weight 0.8
+  tracking::FusionConfig c;  // 0.4 .. 1.9, weight 0.8
   // Speed 10 against median 5: factor 2^0.8 = 1.741 -> car gate 5.223 m.
   const std::vector<FirstTracklet> fast{
       lidar(0, 0, 0.5, 1, ObjectClass::car, {10, 0}, BoxAttribute::vehicle_moving)};
@@ -82,8 +82,8 @@ TEST(PairMatcher, HungarianMaximisesMatchesWhereGreedyDoesNot) {
   const std::vector<SecondTracklet> second{camera(0.1, 0, 0.5, 1), camera(2.0, 0, 0.5, 2)};
   PairMatcher g(flat_gates());
   EXPECT_EQ(g.match({first, second, nullptr}), (std::vector<int>{0, -1}));
-  FusionConfig h = flat_gates();
-  h.matching = PairMatching::hungarian;
+  tracking::FusionConfig h = flat_gates();
+  h.matching = tracking::PairMatching::hungarian;
   PairMatcher opt(h);
   EXPECT_EQ(opt.match({first, second, nullptr}), (std::vector<int>{1, 0}));
 }

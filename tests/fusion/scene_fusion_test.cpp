@@ -21,7 +21,7 @@ std::vector<io::Frame> two_scenes() {
 
 TEST(SceneFusion, MediansComeFromTheWholeSceneBeforeItsFirstFrameIsFused) {
   const auto frames = two_scenes();
-  FusionConfig c = cbmot_fusion_preset();  // v 0.4 .. 1.9, weight 0.8, car gate 3
+  tracking::FusionConfig c = tracking::cbmot_fusion_preset();  // v 0.4 .. 1.9, weight 0.8, car gate 3
   std::vector<std::vector<TrackedBox>> got;
   SceneFusion stage(
       c, 500, frames,
@@ -54,7 +54,8 @@ TEST(SceneFusion, WritesOnlyWritableBoxesWithIdsUniqueInTheFile) {
   const auto frames = two_scenes();
   std::vector<std::vector<TrackedBox>> got;
   SceneFusion stage(
-      cbmot_fusion_preset(), 500, frames, [&](std::size_t, std::vector<SecondTracklet>& out) { out.clear(); },
+      tracking::cbmot_fusion_preset(), 500, frames,
+      [&](std::size_t, std::vector<SecondTracklet>& out) { out.clear(); },
       [&](const io::Frame&, std::span<const TrackedBox> b) { got.emplace_back(b.begin(), b.end()); });
   auto hidden = lidar(10, 0, 0.9, 2);
   hidden.writable = false;  // e.g. a coasting tracklet (active 0 < min_hits): fused, but not written
@@ -72,7 +73,8 @@ TEST(SceneFusion, KeepsTheHighestScoresOverTheBoxLimit) {
   const std::vector<io::Frame> frames{{"a0", 0.0, true}};
   std::vector<TrackedBox> got;
   SceneFusion stage(
-      cbmot_fusion_preset(), 2, frames, [&](std::size_t, std::vector<SecondTracklet>& out) { out.clear(); },
+      tracking::cbmot_fusion_preset(), 2, frames,
+      [&](std::size_t, std::vector<SecondTracklet>& out) { out.clear(); },
       [&](const io::Frame&, std::span<const TrackedBox> b) { got.assign(b.begin(), b.end()); });
   stage.add_frame(0, {lidar(0, 0, 0.5, 1), lidar(10, 0, 0.9, 2), lidar(20, 0, 0.7, 3)}, {});
   stage.finish();
@@ -116,7 +118,7 @@ TEST(FusionConfig, PresetIsResultsShLine4AndDefaultsAreMainPys) {
   EXPECT_TRUE(p->fusion->star);
   EXPECT_EQ(p->decay, 0.2);
   EXPECT_EQ(p->max_age, 40);
-  const FusionConfig d;  // main.py 65-77
+  const tracking::FusionConfig d;  // main.py 65-77
   EXPECT_EQ(d.decay1, 0.2);
   EXPECT_EQ(d.decay2, 0.4);
   EXPECT_FALSE(d.star);
@@ -133,7 +135,7 @@ TEST(FusionConfig, KeysAreSettableAndCheckedAndRoundTrip) {
   tracking::set_parameter(c, "fusion.method", "union-max");
   EXPECT_EQ(c.fusion->decay2, 0.3);
   EXPECT_EQ(c.fusion->max_distance[class_index(ObjectClass::car)], 2.5);
-  EXPECT_EQ(c.fusion->method, FusionMethodKind::union_max);
+  EXPECT_EQ(c.fusion->method, tracking::FusionMethodKind::union_max);
   EXPECT_THROW(tracking::set_parameter(c, "fusion.decay3", "0.3"), ConfigError);
   EXPECT_THROW(tracking::set_parameter(c, "fusion.v_max", "-1"), ConfigError);
   const auto back = tracking::apply_config_json({}, tracking::to_json(c), "dump");

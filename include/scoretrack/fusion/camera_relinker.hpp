@@ -8,20 +8,20 @@
 #include <span>
 #include <vector>
 
-#include "scoretrack/fusion/fusion_config.hpp"
 #include "scoretrack/fusion/fusion_frame.hpp"
+#include "scoretrack/tracking/fusion_config.hpp"
 
 namespace scoretrack::fusion {
 
 class CameraRelinker {
  public:
-  explicit CameraRelinker(const FusionConfig& config);
+  explicit CameraRelinker(const tracking::FusionConfig& config);
   void reset_scene();
   // Rewrites the ids of one frame's tracklets (in file order).
   void relink(std::span<SecondTracklet> frame);
 
  private:
-  FusionConfig config_;  // relink_matching and relink_max_distance are used
+  tracking::FusionConfig config_;  // relink_matching and relink_max_distance are used
   std::int64_t counter_ = 1;
   bool first_ = true;
   std::vector<SecondTracklet> previous_;

@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "scoretrack/fusion/fusion_config.hpp"
 #include "scoretrack/fusion/fusion_frame.hpp"
+#include "scoretrack/tracking/fusion_config.hpp"
 
 namespace scoretrack::fusion {
 
@@ -19,13 +19,13 @@ class FusionMethod {
 };
 
 // CBMOT's Fusion.fuse (fusion.py 174-314) with main.py's parameters.
-std::unique_ptr<FusionMethod> make_cbmot_fusion(const FusionConfig& config);
+std::unique_ptr<FusionMethod> make_cbmot_fusion(const tracking::FusionConfig& config);
 // Baseline: every tracklet of both sources after matching; a matched pair is one box with the higher
 // score; no decay, no deletion.
-std::unique_ptr<FusionMethod> make_union_max_fusion(const FusionConfig& config);
+std::unique_ptr<FusionMethod> make_union_max_fusion(const tracking::FusionConfig& config);
 // Baseline: only matched pairs, with the higher score; no decay, no deletion.
-std::unique_ptr<FusionMethod> make_intersection_fusion(const FusionConfig& config);
+std::unique_ptr<FusionMethod> make_intersection_fusion(const tracking::FusionConfig& config);
 
-std::unique_ptr<FusionMethod> make_fusion_method(const FusionConfig& config);
+std::unique_ptr<FusionMethod> make_fusion_method(const tracking::FusionConfig& config);
 
 }  // namespace scoretrack::fusion

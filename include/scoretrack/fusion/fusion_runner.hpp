@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "scoretrack/fusion/fusion_config.hpp"
 #include "scoretrack/fusion/scene_fusion.hpp"
 #include "scoretrack/io/frames.hpp"
+#include "scoretrack/tracking/fusion_config.hpp"
 #include "scoretrack/tracking/point_tracker.hpp"
 #include "scoretrack/tracking/track_runner.hpp"
 #include "scoretrack/tracking/tracker_config.hpp"
@@ -31,12 +31,13 @@ struct FusionRunStats {
   std::size_t first_missing_samples = 0;
 };
 
-FusionRunStats track_and_fuse_file(const tracking::TrackerConfig& tracker, const FusionConfig& fusion,
+FusionRunStats track_and_fuse_file(const tracking::TrackerConfig& tracker,
+                                   const tracking::FusionConfig& fusion,
                                    const std::filesystem::path& detections,
                                    const std::filesystem::path& camera, const std::vector<io::Frame>& frames,
                                    const std::filesystem::path& output, const FusionRunOptions& options = {});
 
-FusionRunStats fuse_files(const FusionConfig& fusion, const std::filesystem::path& first,
+FusionRunStats fuse_files(const tracking::FusionConfig& fusion, const std::filesystem::path& first,
                           const std::filesystem::path& second, const std::vector<io::Frame>& frames,
                           const std::filesystem::path& output, const FusionRunOptions& options = {});
 

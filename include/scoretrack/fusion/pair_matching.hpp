@@ -5,14 +5,14 @@
 #include <array>
 #include <vector>
 
-#include "scoretrack/fusion/fusion_config.hpp"
 #include "scoretrack/fusion/fusion_frame.hpp"
+#include "scoretrack/tracking/fusion_config.hpp"
 
 namespace scoretrack::fusion {
 
 // The gate factor vel_dev of fusion.py 87-92: median 0 gives 1 for a standing tracklet and v_max for a
 // moving one; otherwise clip((speed / median) ** v_weight, v_min, v_max).
-double velocity_gate_factor(double speed, double median, const FusionConfig& config);
+double velocity_gate_factor(double speed, double median, const tracking::FusionConfig& config);
 
 struct PairMatch {
   int first = 0;
@@ -27,7 +27,7 @@ struct PairMatch {
 // Pairs are looked up through a sort by x within each class, so frames of thousands of tracklets stay cheap.
 class PairMatcher {
  public:
-  explicit PairMatcher(const FusionConfig& config) : config_(config) {}
+  explicit PairMatcher(const tracking::FusionConfig& config) : config_(config) {}
   const std::vector<int>& match(const FusionFrame& frame);
 
  private:
@@ -39,7 +39,7 @@ class PairMatcher {
   void greedy();
   void hungarian();
 
-  FusionConfig config_;
+  tracking::FusionConfig config_;
   std::vector<int> first_to_second_;
   // allowed pairs of each first tracklet, by ascending second index
   std::vector<std::vector<Candidate>> allowed_;

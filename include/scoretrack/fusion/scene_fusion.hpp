@@ -12,10 +12,10 @@
 
 #include "scoretrack/core/box.hpp"
 #include "scoretrack/fusion/camera_relinker.hpp"
-#include "scoretrack/fusion/fusion_config.hpp"
 #include "scoretrack/fusion/fusion_frame.hpp"
 #include "scoretrack/fusion/fusion_method.hpp"
 #include "scoretrack/io/frames.hpp"
+#include "scoretrack/tracking/fusion_config.hpp"
 
 namespace scoretrack::fusion {
 
@@ -34,7 +34,7 @@ struct FusionStats {
 
 class SceneFusion {
  public:
-  SceneFusion(const FusionConfig& config, std::size_t max_boxes_per_sample,
+  SceneFusion(const tracking::FusionConfig& config, std::size_t max_boxes_per_sample,
               const std::vector<io::Frame>& frames, SecondSource second, FusedSink sink);
   // The next frame (frames must come in order): the first source's tracklets and the first source's
   // detections of the frame, whose speeds enter the scene's medians.
@@ -47,7 +47,7 @@ class SceneFusion {
   void flush_scene();
   void emit(std::size_t frame_index, std::vector<FusedBox>& fused);
 
-  FusionConfig config_;
+  tracking::FusionConfig config_;
   std::size_t limit_;
   const std::vector<io::Frame>& frames_;
   SecondSource second_;

@@ -12,7 +12,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "scoretrack/core/classes.hpp"
-#include "scoretrack/fusion/fusion_config.hpp"
+#include "scoretrack/tracking/fusion_config.hpp"
 #include "scoretrack/tracking/kalman/kalman_config.hpp"
 #include "scoretrack/tracking/score_model.hpp"
 #include "scoretrack/tracking/score_update.hpp"
@@ -60,7 +60,7 @@ struct TrackerConfig {
 
   // The late-fusion stage run after the tracker by `track --fuse CAMERA.json` (JSON: a "fusion" object;
   // "fusion.decay1" etc. for --set and grids). Absent in the lidar-only presets.
-  std::optional<fusion::FusionConfig> fusion;
+  std::optional<tracking::FusionConfig> fusion;
 
   // Classes tracked by a tracker of their own, as if each were the only tracked class, with its own
   // parameters (what `sweep --per-class` selects); the other classes share the parameters above. In JSON:

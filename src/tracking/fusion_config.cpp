@@ -1,4 +1,4 @@
-#include "scoretrack/fusion/fusion_config.hpp"
+#include "scoretrack/tracking/fusion_config.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -6,7 +6,7 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 
-namespace scoretrack::fusion {
+namespace scoretrack::tracking {
 namespace {
 
 [[noreturn]] void bad(const std::string& source, std::string_view key, const std::string& what) {
@@ -159,4 +159,4 @@ void validate(const FusionConfig& c) {
   }
 }
 
-}  // namespace scoretrack::fusion
+}  // namespace scoretrack::tracking

@@ -2,7 +2,8 @@
 // Every parameter of the late-fusion stage (CBMOT's fusion.py as main.py runs it): which fusion method,
 // how the two sources' tracklets are matched, the velocity-scaled gates, the score decays and deletion
 // threshold, and how the camera tracklets' ids are relinked before fusion. Part of a tracker config as
-// its "fusion" object; the defaults are main.py's argparse defaults.
+// its "fusion" object, so it stands beside TrackerConfig; the fusion layer (scoretrack/fusion/) above
+// runs the stage it describes. The defaults are main.py's argparse defaults.
 #include <array>
 #include <optional>
 #include <string>
@@ -12,7 +13,7 @@
 
 #include "scoretrack/core/classes.hpp"
 
-namespace scoretrack::fusion {
+namespace scoretrack::tracking {
 
 enum class FusionMethodKind { cbmot, union_max, intersection };
 enum class PairMatching { greedy, hungarian };
@@ -47,4 +48,4 @@ void validate(const FusionConfig& config);
 
 std::string_view method_name(FusionMethodKind m);
 
-}  // namespace scoretrack::fusion
+}  // namespace scoretrack::tracking
