@@ -176,6 +176,9 @@ void run_sweep(const SweepArgs& a) {
   unsigned jobs = a.jobs;
   if (!plan.todo.empty() || a.per_class) {
     const auto t0 = std::chrono::steady_clock::now();
+    const auto on_ground_truth = [&](const eval::GroundTruth& gt) {
+      jobs = checked_jobs(a, gt, std::max<std::size_t>(1, plan.todo.size()));
+    };
     const sweep::SweepInputRequest request{.detections = a.detections,
                                            .dataroot = a.dataroot,
                                            .version = a.version,
@@ -183,10 +186,7 @@ void run_sweep(const SweepArgs& a) {
                                            .eval_config = a.eval_config,
                                            .camera = a.fuse,
                                            .gt_cache = a.cache.options(),
-                                           .on_ground_truth = [&](const eval::GroundTruth& gt) {
-                                             jobs = checked_jobs(a, gt,
-                                                                 std::max<std::size_t>(1, plan.todo.size()));
-                                           }};
+                                           .on_ground_truth = on_ground_truth};
     inputs = sweep::load_sweep_inputs(request);
     data = inputs->data();
     data.extra_metrics = extra_metrics;
