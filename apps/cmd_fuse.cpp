@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "fusion_options.hpp"
 #include "progress.hpp"
@@ -32,8 +33,8 @@ tracking::TrackerConfig fuse_config(const FuseArgs& a) {
   if (!a.config.empty()) c = tracking::load_config(a.config);  // a file, or else a preset name
   if (!c.fusion) {
     // Two finished tracking submissions: main.py's fusion defaults, the second file's own ids kept.
-    c.fusion = fusion::FusionConfig{};
-    c.fusion->relink = fusion::Relinking::none;
+    c.fusion = tracking::FusionConfig{};
+    c.fusion->relink = tracking::Relinking::none;
   }
   if (!a.output_classes.empty()) tracking::set_parameter(c, "output_classes", a.output_classes);
   if (!a.max_boxes.empty()) tracking::set_parameter(c, "max_boxes_per_sample", a.max_boxes);
@@ -49,13 +50,20 @@ tracking::TrackerConfig fuse_config(const FuseArgs& a) {
   return c;
 }
 
-void run_fuse(const FuseArgs& a) {
+void run_fuse(const FuseArgs& a, const CLI::App* cmd) {
   const auto config = fuse_config(a);
   if (a.dump_config) {
     nlohmann::json j;
     j["output_classes"] = tracking::to_json(config)["output_classes"];
     j["max_boxes_per_sample"] = config.max_boxes_per_sample;
-    j["fusion"] = fusion::to_json(*config.fusion);
+    j["fusion"] = tracking::to_json(*config.fusion);
+    // Without --output only the config is printed: what the run would read is ignored.
+    if (a.output.empty()) {
+      refuse_given(cmd,
+                   {"--tracks", "--with", "--frames", "--dataroot", "--version", "--split", "--scenes",
+                    "--meta", "--ignore-extra-samples"},
+                   "with --dump-config and no --output (which only prints the config)");
+    }
     std::cout << j.dump(2) << "\n";
     if (a.output.empty()) return;
   }
@@ -83,7 +91,7 @@ void run_fuse(const FuseArgs& a) {
                  stats.fusion.boxes_dropped_over_limit, stats.fusion.samples_over_limit,
                  config.max_boxes_per_sample);
   spdlog::info("fused {} frames ({}): {} boxes in {} tracks -> {} ({:.2f} s)", stats.fusion.frames,
-               fusion::method_name(config.fusion->method), stats.fusion.boxes_written, stats.fusion.tracks,
+               tracking::method_name(config.fusion->method), stats.fusion.boxes_written, stats.fusion.tracks,
                a.output, seconds);
 }
 
@@ -104,7 +112,7 @@ void add_fuse_command(CLI::App& app) {
   cmd->add_flag("--ignore-extra-samples", args->ignore_extra, "Skip samples not in the frame list");
   cmd->add_flag("--dump-config", args->dump_config, "Print the effective fusion config as JSON");
   args->fusion.add_to(cmd);
-  cmd->callback([args] { run_fuse(*args); });
+  cmd->callback([args, cmd] { run_fuse(*args, cmd); });
 }
 
 }  // namespace scoretrack::app

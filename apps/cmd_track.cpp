@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <unordered_map>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "fusion_options.hpp"
 #include "progress.hpp"
@@ -70,7 +71,7 @@ tracking::TrackerConfig effective_config(const TrackArgs& a) {
     tracking::set_parameter(c, name, value);
   }
   a.fusion.apply(c);
-  if (!a.fuse.empty() && !c.fusion) c.fusion = fusion::FusionConfig{};  // main.py's defaults
+  if (!a.fuse.empty() && !c.fusion) c.fusion = tracking::FusionConfig{};  // main.py's defaults
   tracking::validate_runnable(c);
   return c;
 }
@@ -100,14 +101,33 @@ void run_track_and_fuse(const TrackArgs& a, const tracking::TrackerConfig& confi
   spdlog::info(
       "tracked and fused {} frames in {} scenes ({}): {} detections and {} camera boxes in, {} boxes in {} "
       "tracks out -> {} ({:.2f} s)",
-      stats.tracking.frames, stats.tracking.scenes, fusion::method_name(config.fusion->method),
+      stats.tracking.frames, stats.tracking.scenes, tracking::method_name(config.fusion->method),
       stats.tracking.detections_read, stats.fusion.second_boxes_read, stats.fusion.boxes_written,
       stats.fusion.tracks, a.output, seconds);
 }
 
-void run_track(const TrackArgs& a) {
+void run_track(const TrackArgs& a, const CLI::App* cmd) {
   const auto config = effective_config(a);
+  if (!a.score_model.empty()) {
+    // The model is the learned update's, which only the score lifecycle runs: otherwise it is ignored.
+    const auto learned = [](const tracking::TrackerConfig& t) {
+      return t.lifecycle == tracking::Lifecycle::score && t.score_update == tracking::ScoreUpdate::learned;
+    };
+    bool used = learned(config);
+    for (const auto& e : config.per_class) used = used || learned(e.config);
+    if (!used)
+      throw ConfigError(
+          "track: --score-model has no effect without the learned update (--lifecycle score --score-update "
+          "learned)");
+  }
   if (a.dump_config) {
+    // Without --output only the config is printed: what the run would read is ignored.
+    if (a.output.empty()) {
+      refuse_given(cmd,
+                   {"--detections", "--frames", "--dataroot", "--version", "--split", "--scenes", "--meta",
+                    "--ignore-extra-samples", "--fuse", "--write-training-pairs"},
+                   "with --dump-config and no --output (which only prints the config)");
+    }
     std::cout << tracking::to_json(config).dump(2) << "\n";
     if (a.output.empty()) return;
   }
@@ -225,7 +245,7 @@ void add_track_command(CLI::App& app) {
   // Fusion and the training pairs follow the frames one by one.
   threads->excludes("--fuse")->excludes("--write-training-pairs");
   args->fusion.add_to(cmd);
-  cmd->callback([args] { run_track(*args); });
+  cmd->callback([args, cmd] { run_track(*args, cmd); });
 }
 
 }  // namespace scoretrack::app
