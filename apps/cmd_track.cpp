@@ -125,7 +125,7 @@ void run_track(const TrackArgs& a, const CLI::App* cmd) {
     if (a.output.empty()) {
       refuse_given(cmd,
                    {"--detections", "--frames", "--dataroot", "--version", "--split", "--scenes", "--meta",
-                    "--ignore-extra-samples", "--fuse", "--write-training-pairs"},
+                    "--ignore-extra-samples", "--fuse", "--write-training-pairs", "--threads"},
                    "with --dump-config and no --output (which only prints the config)");
     }
     std::cout << tracking::to_json(config).dump(2) << "\n";
