@@ -1,8 +1,9 @@
 #include "scoretrack/tracking/score_training.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -14,71 +15,263 @@
 namespace scoretrack::tracking {
 namespace {
 
-using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic>;  // column-major: one column per row
-using Vector = Eigen::Matrix<float, Eigen::Dynamic, 1>;
-
 // The batch is cut into this many chunks whatever the thread count, so that the summed gradient (and so
 // the trained weights) do not depend on it.
 constexpr int kChunks = 4;
+
+// Each chunk goes through the network in tiles of kTile rows of the batch (the columns of the per-layer
+// unit x kTile activation blocks, a tile's activations stay in the cache). The kernels below compute every
+// sum in one fixed order, whatever the instruction set: a product's element is summed over its inputs in
+// index order, starting from 0; a weight's gradient over a tile is summed in kLanes interleaved partial
+// sums (lane j takes the tile rows j, j + kLanes, ...) joined by a fixed tree, and the tiles' sums are
+// added in order. The vector type's lanes are independent and no multiply-add is fused (the project
+// compiles with -ffp-contract=off), so the AVX2 and the generic (SSE2) versions of the kernels give the
+// same bits, and so do all machines.
+constexpr int kLanes = 16;
+constexpr int kTile = 256;  // a multiple of 64 (see the dropout masks)
+typedef float Lanes __attribute__((vector_size(kLanes * sizeof(float))));
+// The kernels' helpers are always inlined: no vector crosses a call, so the ABI note does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 // lsuf_train.py's grids: np.mgrid[0.94:1:0.0001, 0.1:1:0.0001] (601 x 9000 points) and its transpose.
 constexpr int kHighKnots = 601, kLowKnots = 9000;
 constexpr double kStep = 0.0001, kHighStart = 0.94, kLowStart = 0.1;
 
 struct Layer {
-  Matrix w;  // out x in
-  Vector b;
-  Matrix w_velocity;
-  Vector b_velocity;
+  int in = 0, out = 0;
+  std::vector<float> w;   // out x in, row-major (torch's nn.Linear.weight)
+  std::vector<float> b;   // out
+  std::vector<float> wv;  // the momentum buffers
+  std::vector<float> bv;
 };
 
 struct Gradient {
-  std::vector<Matrix> w;
-  std::vector<Vector> b;
+  std::vector<std::vector<float>> w;  // as Layer::w
+  std::vector<std::vector<float>> b;
   double loss_sum = 0;
 };
 
-// One chunk of the batch through the network and back: the gradient of the summed loss over `n_total`.
-void chunk_gradient(const std::vector<Layer>& net, const Matrix& x, const Vector& target,
-                    const std::vector<Matrix>& masks, float slope, std::size_t n_total, Gradient& g) {
-  const std::size_t L = net.size();
-  std::vector<Matrix> z(L), h(L + 1);
-  h[0] = x;
-  for (std::size_t l = 0; l < L; ++l) {
-    z[l].noalias() = net[l].w * h[l];
-    z[l].colwise() += net[l].b;
-    if (l + 1 < L) {
-      h[l + 1] = z[l].unaryExpr([slope](float v) { return v > 0.0f ? v : v * slope; });
-      h[l + 1].array() *= masks[l].array();
-    } else {
-      h[l + 1] = z[l].unaryExpr([](float v) { return 1.0f / (1.0f + std::exp(-v)); });
+// The activations of one tile, allocated once per chunk.
+struct Workspace {
+  std::vector<std::vector<float>> h;  // h[l]: layer l's input, sizes[l] x kTile (h[0]: the two scores)
+  std::vector<std::vector<float>> z;  // z[l]: layer l's output before the activation, sizes[l+1] x kTile
+  std::vector<float> delta, back;     // max width x kTile
+};
+
+[[gnu::always_inline]] inline Lanes load(const float* p) {
+  Lanes v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+
+[[gnu::always_inline]] inline void store(float* p, Lanes v) {
+  __builtin_memcpy(p, &v, sizeof v);
+}
+
+[[gnu::always_inline]] inline float lane_sum(Lanes v) {
+  return (((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]))) +
+         (((v[8] + v[9]) + (v[10] + v[11])) + ((v[12] + v[13]) + (v[14] + v[15])));
+}
+static_assert(kLanes == 16, "lane_sum joins 16 lanes");
+
+// The register blocking of the kernels, per instruction set (it changes no sum's order).
+template <int ProductRows, int ProductVectors, int GradientRows, int GradientCols>
+struct Blocking {
+  static constexpr int kProductRows = ProductRows, kProductVectors = ProductVectors;
+  static constexpr int kGradientRows = GradientRows, kGradientCols = GradientCols;
+};
+using Avx512Blocking = Blocking<8, 2, 4, 4>;   // 16 of the 32 zmm registers accumulate
+using Avx2Blocking = Blocking<4, 1, 2, 2>;     // 8 of the 16 ymm registers
+using GenericBlocking = Blocking<2, 1, 2, 1>;  // 8 of the 16 xmm registers
+
+// c (rows x kTile) = A (rows x inner, A(r, k) = a[r * rs + k * ks]) times b (inner x kTile).
+template <class B>
+[[gnu::always_inline]] inline void product_tile(int rows, int inner, const float* a, int rs, int ks,
+                                                const float* b, float* c) {
+  constexpr int kRowBlock = B::kProductRows, kVectors = B::kProductVectors, kCols = kVectors * kLanes;
+  static_assert(kTile % kCols == 0);
+  int r = 0;
+  for (; r + kRowBlock <= rows; r += kRowBlock) {
+    for (int t = 0; t < kTile; t += kCols) {
+      Lanes acc[kRowBlock][kVectors] = {};
+      for (int k = 0; k < inner; ++k) {
+        Lanes bk[kVectors];
+        for (int v = 0; v < kVectors; ++v) bk[v] = load(b + k * kTile + t + v * kLanes);
+        for (int i = 0; i < kRowBlock; ++i) {
+          const float s = a[(r + i) * rs + k * ks];
+          for (int v = 0; v < kVectors; ++v) acc[i][v] = acc[i][v] + s * bk[v];
+        }
+      }
+      for (int i = 0; i < kRowBlock; ++i)
+        for (int v = 0; v < kVectors; ++v) store(c + (r + i) * kTile + t + v * kLanes, acc[i][v]);
     }
   }
-  const float inv_n = 1.0f / static_cast<float>(n_total);
-  const Eigen::Index cols = x.cols();
-  Matrix delta(1, cols);
+  for (; r < rows; ++r) {
+    for (int t = 0; t < kTile; t += kLanes) {
+      Lanes acc = {};
+      for (int k = 0; k < inner; ++k) acc = acc + a[r * rs + k * ks] * load(b + k * kTile + t);
+      store(c + r * kTile + t, acc);
+    }
+  }
+}
+
+// g (rows x cols, row-major) += d (rows x kTile) times h (cols x kTile) transposed; gb (rows) += the sums of
+// d's rows.
+template <class B>
+[[gnu::always_inline]] inline void gradient_tile(int rows, int cols, const float* d, const float* h, float* g,
+                                                 float* gb) {
+  constexpr int kRowBlock = B::kGradientRows, kColBlock = B::kGradientCols;
+  int r = 0;
+  const auto one = [&](int i, int k) {
+    Lanes acc = {};
+    for (int t = 0; t < kTile; t += kLanes) acc = acc + load(d + i * kTile + t) * load(h + k * kTile + t);
+    g[i * cols + k] += lane_sum(acc);
+  };
+  for (; r + kRowBlock <= rows; r += kRowBlock) {
+    int k = 0;
+    for (; k + kColBlock <= cols; k += kColBlock) {
+      Lanes acc[kRowBlock][kColBlock] = {};
+      for (int t = 0; t < kTile; t += kLanes) {
+        Lanes hk[kColBlock];
+        for (int j = 0; j < kColBlock; ++j) hk[j] = load(h + (k + j) * kTile + t);
+        for (int i = 0; i < kRowBlock; ++i) {
+          const Lanes di = load(d + (r + i) * kTile + t);
+          for (int j = 0; j < kColBlock; ++j) acc[i][j] = acc[i][j] + di * hk[j];
+        }
+      }
+      for (int i = 0; i < kRowBlock; ++i)
+        for (int j = 0; j < kColBlock; ++j) g[(r + i) * cols + k + j] += lane_sum(acc[i][j]);
+    }
+    for (; k < cols; ++k)
+      for (int i = 0; i < kRowBlock; ++i) one(r + i, k);
+  }
+  for (; r < rows; ++r)
+    for (int k = 0; k < cols; ++k) one(r, k);
+  for (int i = 0; i < rows; ++i) {
+    Lanes acc = {};
+    for (int t = 0; t < kTile; t += kLanes) acc = acc + load(d + i * kTile + t);
+    gb[i] += lane_sum(acc);
+  }
+}
+
+// The sigmoid in double, rounded once (as the inference computes it).
+inline float sigmoid(float v) {
+  return static_cast<float>(1.0 / (1.0 + std::exp(-static_cast<double>(v))));
+}
+
+struct ChunkInput {
+  const float* x0;  // the track scores of the chunk's rows
+  const float* x1;  // their detection scores
+  const float* target;
+  int rows;
+  const std::vector<std::vector<float>>* masks;  // per hidden layer: tiles x units x kTile
+  float slope;
+  float inv_n;  // 1 / the batch size (the loss is the batch mean)
+};
+
+// One chunk of the batch through the network and back: g = the gradient of the chunk's summed loss / n.
+template <class B>
+[[gnu::always_inline]] inline void chunk_gradient_body(const std::vector<Layer>& net, const ChunkInput& in,
+                                                       Workspace& ws, Gradient& g) {
+  const std::size_t L = net.size();
+  for (std::size_t l = 0; l < L; ++l) {
+    std::fill(g.w[l].begin(), g.w[l].end(), 0.0f);
+    std::fill(g.b[l].begin(), g.b[l].end(), 0.0f);
+  }
   double loss = 0;
-  for (Eigen::Index c = 0; c < cols; ++c) {
-    const float y = h[L](0, c);
-    const float d = y - target(c);
-    const float ad = std::abs(d);
-    loss += ad < 1.0f ? 0.5 * static_cast<double>(d) * d : static_cast<double>(ad) - 0.5;
-    const float dl = ad < 1.0f ? d : (d > 0 ? 1.0f : -1.0f);
-    delta(0, c) = dl * inv_n * y * (1.0f - y);  // through the sigmoid
+  const Lanes slope = Lanes{} + in.slope;
+  const int tiles = (in.rows + kTile - 1) / kTile;
+  for (int tile = 0; tile < tiles; ++tile) {
+    const int base = tile * kTile, valid = std::min(kTile, in.rows - base);
+    float* x = ws.h[0].data();
+    for (int t = 0; t < kTile; ++t) {
+      x[t] = t < valid ? in.x0[base + t] : 0.0f;
+      x[kTile + t] = t < valid ? in.x1[base + t] : 0.0f;
+    }
+    for (std::size_t l = 0; l < L; ++l) {
+      const Layer& layer = net[l];
+      float* z = ws.z[l].data();
+      product_tile<B>(layer.out, layer.in, layer.w.data(), layer.in, 1, ws.h[l].data(), z);
+      for (int i = 0; i < layer.out; ++i) {
+        const float b = layer.b[static_cast<std::size_t>(i)];
+        for (int t = i * kTile; t < (i + 1) * kTile; t += kLanes) store(z + t, load(z + t) + b);
+      }
+      if (l + 1 < L) {
+        const float* m = (*in.masks)[l].data() + static_cast<std::size_t>(tile) * layer.out * kTile;
+        float* h = ws.h[l + 1].data();
+        for (int e = 0; e < layer.out * kTile; e += kLanes) {
+          const Lanes v = load(z + e);
+          store(h + e, (v > 0.0f ? v : v * slope) * load(m + e));  // LeakyReLU, then the dropout
+        }
+      }
+    }
+    // The loss (SmoothL1, beta 1) and its gradient through the sigmoid; 0 for the padding.
+    float* delta = ws.delta.data();
+    const float* out = ws.z[L - 1].data();
+    for (int t = 0; t < kTile; ++t) {
+      if (t >= valid) {
+        delta[t] = 0.0f;
+        continue;
+      }
+      const float y = sigmoid(out[t]);
+      const float d = y - in.target[base + t];
+      const float ad = std::abs(d);
+      loss += ad < 1.0f ? 0.5 * static_cast<double>(d) * d : static_cast<double>(ad) - 0.5;
+      const float dl = ad < 1.0f ? d : (d > 0 ? 1.0f : -1.0f);
+      delta[t] = dl * in.inv_n * y * (1.0f - y);
+    }
+    for (std::size_t l = L; l-- > 0;) {
+      const Layer& layer = net[l];
+      gradient_tile<B>(layer.out, layer.in, ws.delta.data(), ws.h[l].data(), g.w[l].data(), g.b[l].data());
+      if (l == 0) break;
+      float* back = ws.back.data();
+      product_tile<B>(layer.in, layer.out, layer.w.data(), 1, layer.in, ws.delta.data(), back);
+      const float* m = (*in.masks)[l - 1].data() + static_cast<std::size_t>(tile) * layer.in * kTile;
+      const float* z = ws.z[l - 1].data();
+      for (int e = 0; e < layer.in * kTile; e += kLanes) {
+        const Lanes v = load(back + e) * load(m + e);
+        store(back + e, load(z + e) > 0.0f ? v : v * slope);
+      }
+      ws.delta.swap(ws.back);
+    }
   }
   g.loss_sum = loss;
-  for (std::size_t l = L; l-- > 0;) {
-    g.w[l].noalias() = delta * h[l].transpose();
-    g.b[l] = delta.rowwise().sum();
-    if (l == 0) break;
-    Matrix back = net[l].w.transpose() * delta;
-    back.array() *= masks[l - 1].array();
-    const Matrix& zl = z[l - 1];
-    for (Eigen::Index k = 0; k < back.size(); ++k) {
-      if (!(zl.data()[k] > 0.0f)) back.data()[k] *= slope;
-    }
-    delta.swap(back);
+}
+
+// The same body compiled for three instruction sets, picked at run time (the .deb runs on any x86-64).
+__attribute__((target("avx512f"))) void chunk_gradient_avx512(const std::vector<Layer>& net,
+                                                              const ChunkInput& in, Workspace& ws,
+                                                              Gradient& g) {
+  chunk_gradient_body<Avx512Blocking>(net, in, ws, g);
+}
+
+__attribute__((target("avx2"))) void chunk_gradient_avx2(const std::vector<Layer>& net, const ChunkInput& in,
+                                                         Workspace& ws, Gradient& g) {
+  chunk_gradient_body<Avx2Blocking>(net, in, ws, g);
+}
+
+void chunk_gradient_generic(const std::vector<Layer>& net, const ChunkInput& in, Workspace& ws, Gradient& g) {
+  chunk_gradient_body<GenericBlocking>(net, in, ws, g);
+}
+
+using ChunkGradient = void (*)(const std::vector<Layer>&, const ChunkInput&, Workspace&, Gradient&);
+
+ChunkGradient pick_kernel(TrainingKernel k) {
+  __builtin_cpu_init();
+  const bool avx512 = __builtin_cpu_supports("avx512f"), avx2 = __builtin_cpu_supports("avx2");
+  switch (k) {
+    case TrainingKernel::generic:
+      return chunk_gradient_generic;
+    case TrainingKernel::avx2:
+      if (!avx2) throw ConfigError("learn-update: this CPU has no AVX2");
+      return chunk_gradient_avx2;
+    case TrainingKernel::avx512:
+      if (!avx512) throw ConfigError("learn-update: this CPU has no AVX-512");
+      return chunk_gradient_avx512;
+    case TrainingKernel::automatic:
+      break;
   }
+  return avx512 ? chunk_gradient_avx512 : avx2 ? chunk_gradient_avx2 : chunk_gradient_generic;
 }
 
 double grid_value(int k, double start) {
@@ -161,13 +354,15 @@ ScoreModel fit_network(const std::vector<TrainingPair>& pairs, const NetworkTrai
     // torch's nn.Linear initialisation: U(-1/sqrt(in), 1/sqrt(in)) for weights and biases.
     const float bound = 1.0f / std::sqrt(static_cast<float>(sizes[l]));
     Layer layer;
-    layer.w.resize(sizes[l + 1], sizes[l]);
-    layer.b.resize(sizes[l + 1]);
-    for (Eigen::Index r = 0; r < layer.w.rows(); ++r)
-      for (Eigen::Index c = 0; c < layer.w.cols(); ++c) layer.w(r, c) = torch_uniform(rng, bound);
-    for (Eigen::Index r = 0; r < layer.b.size(); ++r) layer.b(r) = torch_uniform(rng, bound);
-    layer.w_velocity = Matrix::Zero(layer.w.rows(), layer.w.cols());
-    layer.b_velocity = Vector::Zero(layer.b.size());
+    layer.in = sizes[l];
+    layer.out = sizes[l + 1];
+    const auto weights = static_cast<std::size_t>(layer.in) * static_cast<std::size_t>(layer.out);
+    layer.w.resize(weights);
+    layer.b.resize(static_cast<std::size_t>(layer.out));
+    for (auto& w : layer.w) w = torch_uniform(rng, bound);
+    for (auto& b : layer.b) b = torch_uniform(rng, bound);
+    layer.wv.assign(weights, 0.0f);
+    layer.bv.assign(layer.b.size(), 0.0f);
     net.push_back(std::move(layer));
   }
 
@@ -178,31 +373,51 @@ ScoreModel fit_network(const std::vector<TrainingPair>& pairs, const NetworkTrai
   const int threads = std::clamp(o.threads, 1, kChunks);
   const float keep = 1.0f - o.dropout;
   const float scale = keep > 0 ? 1.0f / keep : 0.0f;
+  const ChunkGradient chunk_gradient = pick_kernel(o.kernel);
+  const int widest = *std::max_element(sizes.begin(), sizes.end());
 
-  Matrix x(2, static_cast<Eigen::Index>(n));
-  Vector target(static_cast<Eigen::Index>(n));
-  std::vector<Gradient> grads(kChunks);
-  for (auto& g : grads) {
-    for (const auto& layer : net) {
-      g.w.push_back(Matrix::Zero(layer.w.rows(), layer.w.cols()));
-      g.b.push_back(Vector::Zero(layer.b.size()));
-    }
-  }
-  std::vector<std::vector<Matrix>> masks(kChunks, std::vector<Matrix>(L - 1));
+  std::vector<float> x0(n), x1(n), target(n);
   std::vector<std::size_t> bounds(kChunks + 1);
   for (int k = 0; k <= kChunks; ++k)
     bounds[static_cast<std::size_t>(k)] = n * static_cast<std::size_t>(k) / kChunks;
+  std::vector<Gradient> grads(kChunks);
+  std::vector<Workspace> spaces(kChunks);
+  // Dropout masks, per chunk and hidden layer: tiles x units x kTile (0 in the padding of the last tile).
+  std::vector<std::vector<std::vector<float>>> masks(kChunks, std::vector<std::vector<float>>(L - 1));
+  for (int k = 0; k < kChunks; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    Gradient& g = grads[ku];
+    for (const auto& layer : net) {
+      g.w.emplace_back(layer.w.size(), 0.0f);
+      g.b.emplace_back(layer.b.size(), 0.0f);
+    }
+    Workspace& ws = spaces[ku];
+    for (std::size_t l = 0; l < L; ++l) {
+      ws.h.emplace_back(static_cast<std::size_t>(sizes[l]) * kTile, 0.0f);
+      ws.z.emplace_back(static_cast<std::size_t>(sizes[l + 1]) * kTile, 0.0f);
+    }
+    ws.delta.assign(static_cast<std::size_t>(widest) * kTile, 0.0f);
+    ws.back.assign(ws.delta.size(), 0.0f);
+    const std::size_t tiles = (bounds[ku + 1] - bounds[ku] + kTile - 1) / kTile;
+    for (std::size_t l = 0; l + 1 < L; ++l)
+      masks[ku][l].assign(tiles * static_cast<std::size_t>(net[l].out) * kTile, 0.0f);
+  }
+  std::vector<std::uint64_t> tp_idx(n_tp);
+  // The mask of 8 rows for each byte of random bits.
+  std::vector<std::array<float, 8>> byte_masks(256);
+  for (std::size_t v = 0; v < 256; ++v)
+    for (std::size_t t = 0; t < 8; ++t)
+      byte_masks[v][t] = (v >> t) & 1u ? (o.dropout <= 0.0f ? 1.0f : scale) : 0.0f;
 
   for (int epoch = 0; epoch < o.epochs; ++epoch) {
     // The batch: false positives, true positives, the confident pairs (lsuf_train.py's order).
-    std::vector<std::uint64_t> tp_idx(n_tp);
     for (auto& i : tp_idx) i = rng.below(n_tp);
-    Eigen::Index col = 0;
+    std::size_t row = 0;
     const auto put = [&](double t, double d, float label) {
-      x(0, col) = static_cast<float>(t);
-      x(1, col) = static_cast<float>(d);
-      target(col) = label;
-      ++col;
+      x0[row] = static_cast<float>(t);
+      x1[row] = static_cast<float>(d);
+      target[row] = label;
+      ++row;
     };
     for (std::size_t k = 0; k < n_fp_draw; ++k) {
       const std::uint64_t i = fp.size() >= n_tp ? tp_idx[k] : rng.below(fp.size());
@@ -217,36 +432,42 @@ ScoreModel fit_network(const std::vector<TrainingPair>& pairs, const NetworkTrai
     for (const auto r : distinct_indices(rng, grid, n_conf))
       put(grid_value(static_cast<int>(r / kHighKnots), kLowStart),
           grid_value(static_cast<int>(r % kHighKnots), kHighStart), 1.0f);
-    // Dropout masks: one random bit per unit and row, drawn in chunk order.
+    // Dropout masks: one random bit per unit and row, drawn in chunk, layer, tile and unit order, a 64-bit
+    // number for each 64 rows of a unit in a tile (none for the padding).
+    static_assert(kTile % 64 == 0, "64 rows a random number");
     for (int k = 0; k < kChunks; ++k) {
-      const auto cols = static_cast<Eigen::Index>(bounds[static_cast<std::size_t>(k) + 1] -
-                                                  bounds[static_cast<std::size_t>(k)]);
+      const auto ku = static_cast<std::size_t>(k);
+      const std::size_t rows = bounds[ku + 1] - bounds[ku];
       for (std::size_t l = 0; l + 1 < L; ++l) {
-        Matrix& m = masks[static_cast<std::size_t>(k)][l];
-        m.resize(net[l].w.rows(), cols);
-        std::uint64_t bits = 0;
-        int left = 0;
-        for (Eigen::Index e = 0; e < m.size(); ++e) {
-          if (o.dropout <= 0.0f) {
-            m.data()[e] = 1.0f;
-            continue;
+        float* m = masks[ku][l].data();
+        const auto units = static_cast<std::size_t>(net[l].out);
+        for (std::size_t base = 0; base < rows; base += kTile) {
+          for (std::size_t u = 0; u < units; ++u, m += kTile) {
+            for (std::size_t group = 0; group < kTile; group += 64) {
+              const std::size_t first = base + group,
+                                valid = first < rows ? std::min<std::size_t>(64, rows - first) : 0;
+              std::uint64_t bits = 0;  // keep with probability 1/2 (dropout 0.5)
+              if (valid > 0) bits = o.dropout <= 0.0f ? ~std::uint64_t{0} : rng.next_u64();
+              if (valid < 64) bits &= (std::uint64_t{1} << valid) - 1;
+              for (std::size_t byte = 0; byte < 8; ++byte)
+                std::memcpy(m + group + 8 * byte, byte_masks[(bits >> (8 * byte)) & 0xffu].data(),
+                            8 * sizeof(float));
+            }
           }
-          if (left == 0) {
-            bits = rng.next_u64();
-            left = 64;
-          }
-          m.data()[e] = (bits & 1u) ? scale : 0.0f;  // keep with probability 1/2 (dropout 0.5)
-          bits >>= 1;
-          --left;
         }
       }
     }
     const auto run_chunk = [&](int k) {
-      const auto begin = static_cast<Eigen::Index>(bounds[static_cast<std::size_t>(k)]);
-      const auto cols = static_cast<Eigen::Index>(bounds[static_cast<std::size_t>(k) + 1]) - begin;
-      chunk_gradient(net, x.middleCols(begin, cols), target.segment(begin, cols),
-                     masks[static_cast<std::size_t>(k)], o.negative_slope, n,
-                     grads[static_cast<std::size_t>(k)]);
+      const auto ku = static_cast<std::size_t>(k);
+      const std::size_t begin = bounds[ku];
+      const ChunkInput in{x0.data() + begin,
+                          x1.data() + begin,
+                          target.data() + begin,
+                          static_cast<int>(bounds[ku + 1] - begin),
+                          &masks[ku],
+                          o.negative_slope,
+                          1.0f / static_cast<float>(n)};
+      chunk_gradient(net, in, spaces[ku], grads[ku]);
     };
     if (threads == 1) {
       for (int k = 0; k < kChunks; ++k) run_chunk(k);
@@ -262,29 +483,29 @@ ScoreModel fit_network(const std::vector<TrainingPair>& pairs, const NetworkTrai
     double loss = 0;
     for (const auto& g : grads) loss += g.loss_sum;
     if (o.progress) o.progress(epoch, loss / static_cast<double>(n));
-    for (std::size_t l = 0; l < L; ++l) {
-      Matrix gw = grads[0].w[l];
-      Vector gb = grads[0].b[l];
-      for (int k = 1; k < kChunks; ++k) {
-        gw += grads[static_cast<std::size_t>(k)].w[l];
-        gb += grads[static_cast<std::size_t>(k)].b[l];
+    // The chunks' gradients summed in chunk order, then torch.optim.SGD with momentum, no dampening:
+    // v = momentum v + g; p -= lr v.
+    const auto step = [&](std::vector<float>& p, std::vector<float>& v, auto part) {
+      for (std::size_t e = 0; e < p.size(); ++e) {
+        float gsum = part(grads[0])[e];
+        for (std::size_t k = 1; k < kChunks; ++k) gsum += part(grads[k])[e];
+        v[e] = o.momentum * v[e] + gsum;
+        p[e] -= o.learning_rate * v[e];
       }
-      // torch.optim.SGD with momentum, no dampening: v = momentum v + g; p -= lr v.
-      net[l].w_velocity = o.momentum * net[l].w_velocity + gw;
-      net[l].b_velocity = o.momentum * net[l].b_velocity + gb;
-      net[l].w -= o.learning_rate * net[l].w_velocity;
-      net[l].b -= o.learning_rate * net[l].b_velocity;
+    };
+    for (std::size_t l = 0; l < L; ++l) {
+      step(net[l].w, net[l].wv, [l](const Gradient& g) -> const std::vector<float>& { return g.w[l]; });
+      step(net[l].b, net[l].bv, [l](const Gradient& g) -> const std::vector<float>& { return g.b[l]; });
     }
   }
 
   std::vector<DenseLayer> layers;
   for (std::size_t l = 0; l < L; ++l) {
     DenseLayer d;
-    d.in = static_cast<int>(net[l].w.cols());
-    d.out = static_cast<int>(net[l].w.rows());
-    for (int r = 0; r < d.out; ++r)
-      for (int c = 0; c < d.in; ++c) d.weight.push_back(net[l].w(r, c));
-    d.bias.assign(net[l].b.data(), net[l].b.data() + net[l].b.size());
+    d.in = net[l].in;
+    d.out = net[l].out;
+    d.weight = net[l].w;
+    d.bias = net[l].b;
     d.activation = l + 1 < L ? Activation::leaky_relu : Activation::sigmoid;
     d.negative_slope = o.negative_slope;
     layers.push_back(std::move(d));

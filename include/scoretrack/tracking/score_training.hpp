@@ -10,7 +10,8 @@
 // the first 0.75 n true-positive draws; with fewer false positives than true positives (where CBMOT's
 // script fails) they are drawn uniformly instead. Random numbers come from sim::Rng (seeded): the same
 // seed gives the same weights on every platform and for every thread count (the batch is cut into fixed
-// chunks whose gradients are summed in order).
+// chunks whose gradients are summed in order, and every sum has one fixed order whatever the instruction
+// set).
 //
 // fit_isotonic_table is the cheap alternative: the fraction of true positives on a grid of (track,
 // detection) cells, made monotone non-decreasing in both scores by isotonic regression, evaluated with
@@ -33,6 +34,11 @@ struct TrainingPair {
 // Reads CBMOT's file; InputError naming the file and the pair index for anything else.
 std::vector<TrainingPair> read_training_pairs(const std::string& path);
 
+// The gradient kernels: `automatic` takes the AVX-512 or else the AVX2 version where the CPU has it;
+// `generic` is the baseline x86-64 (SSE2) one. All give the same bits (a test checks it); asking for one
+// the CPU lacks is a ConfigError.
+enum class TrainingKernel { automatic, generic, avx2, avx512 };
+
 struct NetworkTrainingOptions {
   int epochs = 1051;  // lsuf_train.py saves the model of epoch index 1050
   std::uint64_t seed = 0;
@@ -41,8 +47,9 @@ struct NetworkTrainingOptions {
   float dropout = 0.5f;
   float learning_rate = 0.01f;
   float momentum = 0.9f;
-  int confident_pairs = 5000;  // per grid and epoch
-  int threads = 2;             // speed only: the result does not depend on it
+  int confident_pairs = 5000;                         // per grid and epoch
+  int threads = 2;                                    // speed only: the result does not depend on it
+  TrainingKernel kernel = TrainingKernel::automatic;  // speed only, as threads
   // Called after each epoch with its loss (before the step).
   std::function<void(int epoch, double loss)> progress;
 };
