@@ -74,6 +74,24 @@ struct Workspace {
 }
 static_assert(kLanes == 16, "lane_sum joins 16 lanes");
 
+// The pairwise sums of neighbouring lanes of a then of b: (a0 + a1, a2 + a3, ..., b14 + b15).
+[[gnu::always_inline]] inline Lanes pair_sums(Lanes a, Lanes b) {
+  typedef int Index __attribute__((vector_size(kLanes * sizeof(int))));
+  constexpr Index even = {0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30};
+  constexpr Index odd = even + 1;
+  return __builtin_shuffle(a, b, even) + __builtin_shuffle(a, b, odd);
+}
+
+// lane_sum of 16 vectors at once: lane i of the result is lane_sum(v[i]), to the bit (four levels of
+// pair_sums build lane_sum's tree, level by level).
+[[gnu::always_inline]] inline Lanes lane_sums(const Lanes* v) {
+  Lanes p[8], q[4], r[2];
+  for (int j = 0; j < 8; ++j) p[j] = pair_sums(v[2 * j], v[2 * j + 1]);
+  for (int j = 0; j < 4; ++j) q[j] = pair_sums(p[2 * j], p[2 * j + 1]);
+  for (int j = 0; j < 2; ++j) r[j] = pair_sums(q[2 * j], q[2 * j + 1]);
+  return pair_sums(r[0], r[1]);
+}
+
 // The register blocking of the kernels, per instruction set (it changes no sum's order).
 template <int ProductRows, int ProductVectors, int GradientRows, int GradientCols>
 struct Blocking {
@@ -139,8 +157,14 @@ template <class B>
           for (int j = 0; j < kColBlock; ++j) acc[i][j] = acc[i][j] + di * hk[j];
         }
       }
-      for (int i = 0; i < kRowBlock; ++i)
-        for (int j = 0; j < kColBlock; ++j) g[(r + i) * cols + k + j] += lane_sum(acc[i][j]);
+      if constexpr (kRowBlock * kColBlock == kLanes) {
+        const Lanes sums = lane_sums(&acc[0][0]);
+        for (int i = 0; i < kRowBlock; ++i)
+          for (int j = 0; j < kColBlock; ++j) g[(r + i) * cols + k + j] += sums[i * kColBlock + j];
+      } else {
+        for (int i = 0; i < kRowBlock; ++i)
+          for (int j = 0; j < kColBlock; ++j) g[(r + i) * cols + k + j] += lane_sum(acc[i][j]);
+      }
     }
     for (; k < cols; ++k)
       for (int i = 0; i < kRowBlock; ++i) one(r + i, k);
