@@ -86,6 +86,8 @@ echo "| tracker | config | score update | AMOTA | AMOTP | MOTA | IDS |"
 echo "| --- | --- | --- | --- | --- | --- | --- |"
 block point "cbmot-score (decay 0.2, max_age 40)" --config cbmot-score
 block point "cbmot-score --decay 0 --max-age 6" --config cbmot-score --decay 0 --max-age 6
+row "point + fusion" "cbmot-fusion (decay 0.2, max_age 40)" "mul" --config cbmot-fusion \
+  --fuse "$work/test/camera_tracks.json"
 row "point + fusion" "cbmot-fusion --decay 0 --max-age 6" "mul" --config cbmot-fusion --decay 0 --max-age 6 \
   --fuse "$work/test/camera_tracks.json"
 for entry in "${models[@]}"; do
