@@ -76,10 +76,8 @@ static_assert(kLanes == 16, "lane_sum joins 16 lanes");
 
 // The pairwise sums of neighbouring lanes of a then of b: (a0 + a1, a2 + a3, ..., b14 + b15).
 [[gnu::always_inline]] inline Lanes pair_sums(Lanes a, Lanes b) {
-  typedef int Index __attribute__((vector_size(kLanes * sizeof(int))));
-  constexpr Index even = {0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30};
-  constexpr Index odd = even + 1;
-  return __builtin_shuffle(a, b, even) + __builtin_shuffle(a, b, odd);
+  return __builtin_shufflevector(a, b, 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30) +
+         __builtin_shufflevector(a, b, 1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
 }
 
 // lane_sum of 16 vectors at once: lane i of the result is lane_sum(v[i]), to the bit (four levels of
