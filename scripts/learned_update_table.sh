@@ -12,10 +12,12 @@
 # Environment: SCORETRACK_BIN (default build/scoretrack), EPOCHS (scoretrack's network: the default 1051;
 #   a space-separated list trains one model per count), SCENES (30), PYTHON (/usr/bin/python3).
 #
-# CBMOT's training (not run here: about 3 to 15 s per epoch on two cores) is its own script, unchanged but for
-# the input path, the epoch count and the epochs saved:
-#   cd CBMOT && sed -e "s|'../work_dir1/train_data_2input.json'|'WORK_DIR/train/pairs.json'|" \
-#     learning_score_update_function/lsuf_train.py >train.py && python3 train.py   # saves epoch 1050
+# CBMOT's training (not run here: 4 to 40 s an epoch on the shared two cores) is its own script, unchanged but
+# for the input path, the epoch count and the epochs saved, e.g. (from the root of a CBMOT checkout):
+#   sed -e "s|'../work_dir1/train_data_2input.json'|'WORK_DIR/train/pairs.json'|" -e "s/iterations = 1300/iterations = 1051/" \
+#     -e "s/if e == 1050:/if e in (299, 1050):/" learning_score_update_function/lsuf_train.py >train.py
+#   /usr/bin/python3 train.py   # writes hl4_LeakyReLU_hu100_e299_2i.pth and ..._e1050_2i.pth
+# then: scripts/learned_update_table.sh WORK_DIR "300 epochs=CBMOT/hl4_LeakyReLU_hu100_e299_2i.pth"
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${SCORETRACK_BIN:-$root/build/scoretrack}
