@@ -25,8 +25,8 @@ constexpr int kChunks = 4;
 // index order, starting from 0; a weight's gradient over a tile is summed in kLanes interleaved partial
 // sums (lane j takes the tile rows j, j + kLanes, ...) joined by a fixed tree, and the tiles' sums are
 // added in order. The vector type's lanes are independent and no multiply-add is fused (the project
-// compiles with -ffp-contract=off), so the AVX2 and the generic (SSE2) versions of the kernels give the
-// same bits, and so do all machines.
+// compiles with -ffp-contract=off), so the AVX-512, AVX2 and generic (SSE2) versions of the kernels, which
+// differ only in their register blocking, give the same bits, and so do all machines.
 constexpr int kLanes = 16;
 constexpr int kTile = 256;  // a multiple of 64 (see the dropout masks)
 typedef float Lanes __attribute__((vector_size(kLanes * sizeof(float))));
