@@ -11,10 +11,12 @@
 #   CBMOT_DIR=DIR      a checkout of cogsys-tuebingen/CBMOT (a bare git directory is exported); required
 #   CBMOT_SECONDS=S    skip running CBMOT and use S seconds (from an earlier run of this script)
 #   BESIDE=1           keep one CPU-bound process running beside the measurements (a loaded machine)
+#   SCORETRACK=BIN FLOOR=BIN  use these binaries (scoretrack, bench_parse_write_floor) instead of building
 set -euo pipefail
 source "$(dirname "$0")/bench_common.sh"
 runs=${1:-3}
-bench_build bench_parse_write_floor
+if [[ -n ${SCORETRACK:-} && -n ${FLOOR:-} ]]; then bench_build; else bench_build bench_parse_write_floor; fi
+floor_bin=${FLOOR:-$build_dir/bench_parse_write_floor}
 bench_data_cbmot_shaped
 det=$data/detections.json
 work=$(mktemp -d)
@@ -67,7 +69,7 @@ for ((r = 1; r <= runs; r++)); do
       out_bytes=$(stat -c %s "$work/tracks.json")
     done
   done
-  "$build_dir/bench_parse_write_floor" "$det" "$out_bytes" "$work/floor.json" | tee "$work/floor.txt"
+  "$floor_bin" "$det" "$out_bytes" "$work/floor.json" | tee "$work/floor.txt"
   walls[floor]+="$(sed -n 's/.*total \([0-9.]*\) s.*/\1/p' "$work/floor.txt") "
   rm -f "$work/floor.json" "$work/tracks.json"
 done

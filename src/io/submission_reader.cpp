@@ -23,7 +23,8 @@
 #include "scoretrack/io/json_scan.hpp"
 
 namespace scoretrack::io {
-namespace {
+// Named, not anonymous: SubmissionReader::Impl holds them (its linkage is external).
+namespace submission_reader_parts {
 
 struct StringHash {
   using is_transparent = void;
@@ -46,6 +47,13 @@ class FileDescriptor {
  private:
   int fd_;
 };
+
+}  // namespace submission_reader_parts
+
+using submission_reader_parts::FileDescriptor;
+using submission_reader_parts::StringHash;
+
+namespace {
 
 // Reads `size` bytes at `offset`; fails loudly on a short read (the file changed under us).
 void read_exact(int fd, char* out, std::uint64_t offset, std::size_t size, const std::string& file) {
