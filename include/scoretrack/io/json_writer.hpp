@@ -1,6 +1,6 @@
 #pragma once
-// A small streaming JSON writer: numbers as std::to_chars writes them (shortest round-trip, by
-// write_shortest), strings escaped, output flushed to a sink in large blocks. The caller is responsible for
+// A small streaming JSON writer: numbers with std::to_chars (shortest round-trip), strings escaped,
+// output flushed to a sink in large blocks. The caller is responsible for
 // commas and nesting.
 #include <charconv>
 #include <cmath>
@@ -8,8 +8,6 @@
 #include <functional>
 #include <string>
 #include <string_view>
-
-#include "scoretrack/io/shortest_double.hpp"
 
 namespace scoretrack::io {
 
@@ -46,7 +44,8 @@ class JsonWriter {
   JsonWriter& number(double v) {
     if (!std::isfinite(v)) return raw(std::isnan(v) ? "NaN" : (v > 0 ? "Infinity" : "-Infinity"));
     char tmp[32];
-    buf_.append(tmp, write_shortest(tmp, v));
+    const auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
+    buf_.append(tmp, r.ptr);
     maybe_flush();
     return *this;
   }
