@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <span>
 #include <string_view>
 #include <unordered_map>
 
@@ -58,8 +60,9 @@ Vec3 sub(const Vec3& a, const Vec3& b) {
 class Interner {
  public:
   std::uint32_t id(std::string_view s) {
-    const auto [it, inserted] = map_.try_emplace(std::string(s), static_cast<std::uint32_t>(map_.size()));
-    return it->second;
+    // Looked up by view: a token's string is built only the first time it is seen.
+    if (const auto it = map_.find(s); it != map_.end()) return it->second;
+    return map_.emplace(std::string(s), static_cast<std::uint32_t>(map_.size())).first->second;
   }
   std::uint32_t size() const { return static_cast<std::uint32_t>(map_.size()); }
   std::vector<std::string> names() const {
@@ -69,8 +72,24 @@ class Interner {
   }
 
  private:
-  std::unordered_map<std::string, std::uint32_t> map_;
+  struct Hash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  std::unordered_map<std::string, std::uint32_t, Hash, std::equal_to<>> map_;
 };
+
+// Where each id's boxes start in one array holding them grouped by id, in frame order within a group
+// (a counting sort on the dense ids: one allocation rather than a vector per id). Group k is
+// [starts[k], starts[k + 1]).
+std::vector<std::size_t> group_starts(const std::vector<std::vector<WorkBox>>& frames,
+                                      std::uint32_t num_ids) {
+  std::vector<std::size_t> starts(std::size_t{num_ids} + 1, 0);
+  for (const auto& frame : frames)
+    for (const WorkBox& b : frame) ++starts[std::size_t{b.id} + 1];
+  for (std::size_t k = 1; k < starts.size(); ++k) starts[k] += starts[k - 1];
+  return starts;
+}
 
 bool in_range(const Vec3& t, const Vec3& ego, ObjectClass c, const EvalConfig& cfg) {
   const double ex = t[0] - ego[0];
@@ -99,33 +118,35 @@ using ShapeFrames = std::vector<std::vector<Shape>>;
 // in the devkit (mirrored for holes longer than one frame). `shapes` (optional, parallel to `frames`)
 // gets the interpolated sizes (the same weights) and rotations (slerp at the same weight).
 void interpolate(std::vector<std::vector<WorkBox>>& frames, const std::vector<std::int64_t>& ts,
-                 ShapeFrames* shapes) {
+                 std::uint32_t num_ids, ShapeFrames* shapes) {
   struct Entry {
     std::uint32_t frame;
     std::uint32_t pos;  // index in its frame (32-bit: the entry stays as small as without it)
     WorkBox box;
   };
-  std::vector<std::vector<Entry>> by_id;  // in order of first appearance
-  std::unordered_map<std::uint32_t, std::size_t> slot;
+  const std::vector<std::size_t> starts = group_starts(frames, num_ids);
+  std::vector<Entry> entries(starts.back());
+  std::vector<std::size_t> next(starts.begin(), starts.end() - 1);
+  std::vector<std::uint32_t> first_seen;  // the ids in order of first appearance
   for (std::size_t f = 0; f < frames.size(); ++f) {
     for (std::size_t i = 0; i < frames[f].size(); ++i) {
       const WorkBox& b = frames[f][i];
-      const auto [it, inserted] = slot.try_emplace(b.id, by_id.size());
-      if (inserted) by_id.emplace_back();
-      by_id[it->second].push_back({static_cast<std::uint32_t>(f), static_cast<std::uint32_t>(i), b});
+      if (next[b.id] == starts[b.id]) first_seen.push_back(b.id);
+      entries[next[b.id]++] = {static_cast<std::uint32_t>(f), static_cast<std::uint32_t>(i), b};
     }
   }
   // Loop order of the devkit: timestamps outer, ids inner; collecting per frame keeps that order.
   std::vector<std::vector<WorkBox>> added(frames.size());
   ShapeFrames added_shapes(shapes ? frames.size() : 0);
-  for (const auto& entries : by_id) {
-    const std::size_t first = entries.front().frame, last = entries.back().frame;
+  for (const std::uint32_t id : first_seen) {
+    const std::span<const Entry> group(entries.data() + starts[id], starts[id + 1] - starts[id]);
+    const std::size_t first = group.front().frame, last = group.back().frame;
     std::size_t k = 0;  // first entry with frame > t
     for (std::size_t t = first; t <= last; ++t) {
-      while (k < entries.size() && entries[k].frame <= t) ++k;
-      if (entries[k - 1].frame == t) continue;
-      const Entry& right = entries[k];
-      const Entry& left = entries[k - 1];
+      while (k < group.size() && group[k].frame <= t) ++k;
+      if (group[k - 1].frame == t) continue;
+      const Entry& right = group[k];
+      const Entry& left = group[k - 1];
       const double tr = static_cast<double>(ts[right.frame] - ts[t]);
       const double span = static_cast<double>(ts[right.frame] - ts[left.frame]);
       const double r = tr / span;
@@ -295,16 +316,19 @@ SceneTracks build_one_scene(const GtScene& scene, const TrackingResults& results
   }
   // Track scores: numpy mean of each id's surviving boxes in the scene (regardless of class).
   {
-    std::vector<std::vector<double>> per_id(pred_ids.size());
+    const std::vector<std::size_t> starts = group_starts(pframes, pred_ids.size());
+    std::vector<double> scores(starts.back());
+    std::vector<std::size_t> next(starts.begin(), starts.end() - 1);
     for (const auto& fr : pframes)
-      for (const auto& b : fr) per_id[b.id].push_back(b.score);
-    std::vector<double> mean(per_id.size());
-    for (std::size_t k = 0; k < per_id.size(); ++k) mean[k] = numpy::mean(per_id[k]);
+      for (const auto& b : fr) scores[next[b.id]++] = b.score;
+    std::vector<double> mean(pred_ids.size());
+    for (std::size_t k = 0; k < mean.size(); ++k)
+      mean[k] = numpy::mean(std::span<const double>(scores.data() + starts[k], starts[k + 1] - starts[k]));
     for (auto& fr : pframes)
       for (auto& b : fr) b.score = mean[b.id];
   }
-  interpolate(gframes, st.timestamps, event_details ? &gshapes : nullptr);
-  interpolate(pframes, st.timestamps, event_details ? &pshapes : nullptr);
+  interpolate(gframes, st.timestamps, gt_ids.size(), event_details ? &gshapes : nullptr);
+  interpolate(pframes, st.timestamps, pred_ids.size(), event_details ? &pshapes : nullptr);
   for (const auto& fr : gframes) gc.after_interpolation += fr.size();
   for (const auto& fr : pframes) pc.after_interpolation += fr.size();
   st.gt = to_points(gframes);

@@ -1,6 +1,7 @@
 #include "scoretrack/io/json_scan.hpp"
 
 #include <array>
+#include <bit>
 #include <cstring>
 
 #if defined(__SSE2__)
@@ -36,6 +37,45 @@ std::size_t ValueEndFinder::feed(const char* data, std::size_t size) {
     ++i;
   }
   while (i + 16 <= size) {
+    // 64 bytes at a time where no backslash occurs: the quotes' running parity marks the bytes inside
+    // strings, and the brackets outside them change the depth by their counts. Only a block with at
+    // least as many closing brackets as the depth can hold the end; it is walked bracket by bracket.
+    if (i + 64 <= size) {
+      std::uint64_t quotes = 0, backslashes = 0, opens = 0, closes = 0;
+      for (int part = 0; part < 4; ++part) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(data + i + 16 * part));
+        const auto bits = [&](__m128i eq) {
+          return std::uint64_t{static_cast<unsigned>(_mm_movemask_epi8(eq))} << (16 * part);
+        };
+        quotes |= bits(_mm_cmpeq_epi8(v, quote));
+        backslashes |= bits(_mm_cmpeq_epi8(v, backslash));
+        opens |= bits(_mm_or_si128(_mm_cmpeq_epi8(v, open_a), _mm_cmpeq_epi8(v, open_o)));
+        closes |= bits(_mm_or_si128(_mm_cmpeq_epi8(v, close_a), _mm_cmpeq_epi8(v, close_o)));
+      }
+      if (backslashes == 0) {
+        std::uint64_t inside = quotes;  // bit k: an odd number of quotes at or before k
+        for (int shift = 1; shift < 64; shift *= 2) inside ^= inside << shift;
+        if (in_string_) inside = ~inside;
+        opens &= ~inside;
+        closes &= ~inside;
+        if (depth_ > std::popcount(closes)) {
+          depth_ += std::popcount(opens) - std::popcount(closes);
+        } else {
+          for (std::uint64_t brackets = opens | closes; brackets != 0; brackets &= brackets - 1) {
+            const int bit = std::countr_zero(brackets);
+            if ((opens >> bit) & 1) {
+              ++depth_;
+            } else if (--depth_ == 0) {
+              return i + static_cast<std::size_t>(bit) + 1;
+            }
+          }
+        }
+        in_string_ = (inside >> 63) & 1;
+        i += 64;
+        continue;
+      }
+    }
+    // Otherwise (escapes, or less than 64 bytes left) 16 bytes.
     const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(data + i));
     const __m128i special =
         _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(v, quote), _mm_cmpeq_epi8(v, backslash)),

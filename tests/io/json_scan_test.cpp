@@ -20,6 +20,31 @@ std::size_t find_end(const std::string& text, std::size_t chunk) {
   return ValueEndFinder::npos;
 }
 
+// The end offset by a byte-by-byte scan (npos if the value does not end).
+std::size_t reference_end(const std::string& v) {
+  int d = 0;
+  bool in_str = false, esc = false;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const char c = v[i];
+    if (in_str) {
+      if (esc)
+        esc = false;
+      else if (c == '\\')
+        esc = true;
+      else if (c == '"')
+        in_str = false;
+      continue;
+    }
+    if (c == '"')
+      in_str = true;
+    else if (c == '[' || c == '{')
+      ++d;
+    else if ((c == ']' || c == '}') && --d == 0)
+      return i + 1;
+  }
+  return ValueEndFinder::npos;
+}
+
 TEST(ValueEndFinder, FindsTheMatchingBracketIgnoringBracketsInStrings) {
   const std::string v = R"([{"a": "]]}", "b": [1, 2, {"c": "\"]"}]}, "x\\"] tail)";
   const std::size_t expected = v.find(" tail");
@@ -66,33 +91,49 @@ TEST(ValueEndFinder, AgreesWithAByteByByteReferenceForAnyChunking) {
     }
     while (depth-- > 0) v += ']';
     v += "    trailing";
-    // Reference: byte by byte.
-    std::size_t expected = 0;
-    {
-      int d = 0;
-      bool in_str = false, esc = false;
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        const char c = v[i];
-        if (in_str) {
-          if (esc)
-            esc = false;
-          else if (c == '\\')
-            esc = true;
-          else if (c == '"')
-            in_str = false;
-          continue;
-        }
-        if (c == '"')
-          in_str = true;
-        else if (c == '[' || c == '{')
-          ++d;
-        else if ((c == ']' || c == '}') && --d == 0) {
-          expected = i + 1;
-          break;
-        }
+    const std::size_t expected = reference_end(v);
+    for (std::size_t chunk : {1u, 5u, 16u, 33u, 4096u})
+      ASSERT_EQ(find_end(v, chunk), expected) << v << " chunk " << chunk;
+  }
+}
+
+// Values of a few kilobytes shaped like submissions (long runs of numbers between short strings, some
+// with escaped quotes and brackets): the 64-byte blocks, their depth counting and their hand-over to
+// the 16-byte steps at escapes agree with the reference for chunkings around the block sizes.
+TEST(ValueEndFinder, AgreesWithTheReferenceOnLongValuesAcrossBlockBoundaries) {
+  sim::Rng rng(11);
+  const std::string pieces[] = {"0.5703841725442215, ",
+                                "1955.870044401674, ",
+                                "\"car\", ",
+                                "\"a[b]\", ",
+                                "\"q\\\"]\", ",
+                                "\"\\\\\", ",
+                                "{\"k\": ",
+                                "}, ",
+                                "[",
+                                "], "};
+  for (int trial = 0; trial < 400; ++trial) {
+    std::string v = "[";
+    int depth = 1;
+    const std::uint64_t target = 200 + rng.below(4000);
+    while (depth > 0) {
+      const auto r = rng.below(sizeof pieces / sizeof pieces[0] + 4);
+      const std::string& p = pieces[r < 4 ? 0 : r < 6 ? 1 : r - 4];
+      if (p[0] == '[' || p[0] == '{') {
+        if (v.size() > target) continue;
+        ++depth;
+      } else if (p[0] == ']' || p[0] == '}') {
+        --depth;
+      }
+      v += p;
+      if (v.size() > target && depth > 0 && rng.below(3) == 0) {
+        v += ']';
+        --depth;
       }
     }
-    for (std::size_t chunk : {1u, 5u, 16u, 33u, 4096u})
+    v += std::string(rng.below(100), ' ') + "]]";
+    const std::size_t expected = reference_end(v);
+    for (std::size_t chunk : {1u, 15u, 63u, 64u, 65u, 100u, 129u, 8192u})
       ASSERT_EQ(find_end(v, chunk), expected) << v << " chunk " << chunk;
   }
 }
