@@ -25,6 +25,14 @@ bench_build() {
   build_dir=$build
 }
 
+# bench_sweep_build: for the sweep benchmarks, JOBS is sweep --jobs ($sweep_jobs), not the build's
+# parallelism; then bench_build.
+bench_sweep_build() {
+  sweep_jobs=${JOBS:-}
+  unset JOBS
+  bench_build
+}
+
 # bench_data [DIR]: sets $data to a folder holding val-scale simulated data (150 scenes x 40 samples x
 # 500 boxes: tables, detections.json, frames_meta.json), generating it once if it is not there.
 bench_data() {

@@ -8,9 +8,7 @@
 # Usage: scripts/bench_sweep_trackers.sh [DATA_DIR]     JOBS=N: sweep --jobs (default: hardware threads)
 set -euo pipefail
 source "$(dirname "$0")/bench_common.sh"
-sweep_jobs=${JOBS:-}
-unset JOBS # bench_build reads JOBS as its build parallelism
-bench_build
+bench_sweep_build
 bench_data_cbmot_shaped "${1:-}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

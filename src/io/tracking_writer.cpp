@@ -50,34 +50,39 @@ TrackingWriter::~TrackingWriter() {
   if (thread_.joinable()) thread_.join();
 }
 
-void TrackingWriter::write_sample(std::string_view token, std::span<const TrackedBox> boxes) {
+std::unique_lock<std::mutex> TrackingWriter::wait_for_room() {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return queue_.size() < max_queued_ || error_; });
   if (error_) std::rethrow_exception(error_);
-  Sample s;
-  if (!free_.empty()) {
-    s = std::move(free_.back());
-    free_.pop_back();
-  }
-  lock.unlock();
-  s.token.assign(token);
-  s.boxes.assign(boxes.begin(), boxes.end());
-  s.formatted.clear();
-  lock.lock();
+  return lock;
+}
+
+void TrackingWriter::enqueue(std::unique_lock<std::mutex>& lock, Sample s) {
+  if (!lock.owns_lock()) lock.lock();
   queue_.push_back(std::move(s));
   lock.unlock();
   changed_.notify_all();
 }
 
+void TrackingWriter::write_sample(std::string_view token, std::span<const TrackedBox> boxes) {
+  auto lock = wait_for_room();
+  Sample s;
+  if (!free_.empty()) {
+    s = std::move(free_.back());
+    free_.pop_back();
+  }
+  lock.unlock();  // the copies below need no lock
+  s.token.assign(token);
+  s.boxes.assign(boxes.begin(), boxes.end());
+  s.formatted.clear();
+  enqueue(lock, std::move(s));
+}
+
 void TrackingWriter::write_formatted(std::string text) {
-  std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < max_queued_ || error_; });
-  if (error_) std::rethrow_exception(error_);
+  auto lock = wait_for_room();
   Sample s;
   s.formatted = std::move(text);
-  queue_.push_back(std::move(s));
-  lock.unlock();
-  changed_.notify_all();
+  enqueue(lock, std::move(s));
 }
 
 std::string TrackingWriter::spare_buffer() {

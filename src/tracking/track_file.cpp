@@ -72,10 +72,10 @@ class SceneBoard {
     if (issued_.size() <= k) issued_.resize(k + 1);
     issued_[k] = std::move(issued);
     while (known_ < issued_.size() && issued_[known_]) {  // extend the prefix of known offsets
-      std::vector<std::uint64_t> next =
-          offsets_.empty() ? std::vector<std::uint64_t>(issued_[known_]->size()) : offsets_.back();
-      for (std::size_t t = 0; t < next.size(); ++t) next[t] += (*issued_[known_])[t];
-      if (offsets_.empty()) offsets_.emplace_back(next.size(), 0);
+      const std::vector<std::uint64_t>& scene = *issued_[known_];
+      if (offsets_.empty()) offsets_.emplace_back(scene.size(), 0);  // none before the first scene
+      std::vector<std::uint64_t> next = offsets_.back();
+      for (std::size_t t = 0; t < next.size(); ++t) next[t] += scene[t];
       offsets_.push_back(std::move(next));
       ++known_;
     }

@@ -17,6 +17,14 @@
 #include "scoretrack/core/interrupt.hpp"
 
 namespace scoretrack::tracking {
+namespace {
+
+// Tracker k's id among n trackers' merged output: spaced so that different trackers' ids never collide.
+std::uint64_t spaced_id(std::uint64_t id, std::uint64_t k, std::uint64_t n) {
+  return id * n + k;
+}
+
+}  // namespace
 
 FrameTracker::FrameTracker(const TrackerConfig& config)
     : limit_(static_cast<std::size_t>(config.max_boxes_per_sample)) {
@@ -38,7 +46,7 @@ std::span<const TrackOutput> FrameTracker::step(std::span<const Box> dets, doubl
     const std::uint64_t n = trackers_.size();
     for (std::uint64_t k = 0; k < n; ++k) {
       for (TrackOutput o : trackers_[k]->step(dets, lag)) {
-        o.id = o.id * n + k;  // ids of different trackers never collide
+        o.id = spaced_id(o.id, k, n);
         merged_.push_back(o);
       }
     }
@@ -76,7 +84,7 @@ void shift_ids(std::span<TrackOutput> boxes, std::span<const std::uint64_t> offs
     for (auto& b : boxes) b.id += offsets[0];
     return;
   }
-  for (auto& b : boxes) b.id = (b.id / n + offsets[b.id % n]) * n + b.id % n;  // FrameTracker::step's spacing
+  for (auto& b : boxes) b.id = spaced_id(b.id / n + offsets[b.id % n], b.id % n, n);
 }
 
 FrameLoop::FrameLoop(const TrackerConfig& config, FrameSink sink, MatchSink matches)

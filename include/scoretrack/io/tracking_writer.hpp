@@ -46,6 +46,10 @@ class TrackingWriter {
     std::string formatted;  // write_formatted: the bytes to write instead
   };
   void run();
+  // Blocks until the queue has room (or rethrows the writer thread's error); returns holding the lock.
+  std::unique_lock<std::mutex> wait_for_room();
+  // Queues `s` and wakes the writer thread; releases `lock`.
+  void enqueue(std::unique_lock<std::mutex>& lock, Sample s);
 
   AtomicFile file_;
   std::size_t max_queued_;
