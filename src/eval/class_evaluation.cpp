@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <span>
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
@@ -56,13 +57,12 @@ ClassEvaluation::ClassEvaluation(const std::vector<SceneTracks>& scenes, ObjectC
     out.num_gt_ids = s.num_gt_ids;
     std::vector<char> seen(s.num_gt_ids, 0);
     for (std::size_t f = 0; f < s.gt.size(); ++f) {
-      Frame fr;
+      Frame fr{static_cast<std::uint32_t>(gt_.size()), 0, static_cast<std::uint32_t>(pred_.size()), 0};
       for (const auto& b : s.gt[f]) {
         if (b.name != cls) continue;
-        fr.gt_ids.push_back(b.id);
-        fr.gx.push_back(b.x);
-        fr.gy.push_back(b.y);
-        fr.gg.push_back(squared_norm(b.x, b.y));
+        gt_ids_.push_back(b.id);
+        gt_.push_back({b.x, b.y, squared_norm(b.x, b.y)});
+        ++fr.gt_count;
         ++gt_box_count_;
         if (!seen[b.id]) {
           seen[b.id] = 1;
@@ -71,14 +71,12 @@ ClassEvaluation::ClassEvaluation(const std::vector<SceneTracks>& scenes, ObjectC
       }
       for (const auto& b : s.pred[f]) {
         if (b.name != cls) continue;
-        fr.pred_ids.push_back(b.id);
-        fr.px.push_back(b.x);
-        fr.py.push_back(b.y);
-        fr.pp.push_back(squared_norm(b.x, b.y));
-        fr.ps.push_back(b.score);
+        pred_ids_.push_back(b.id);
+        pred_.push_back({b.x, b.y, squared_norm(b.x, b.y), b.score});
+        ++fr.pred_count;
       }
       // Frames without any box of the class are skipped by every run (no update call).
-      if (!fr.gt_ids.empty() || !fr.pred_ids.empty()) out.frames.push_back(std::move(fr));
+      if (fr.gt_count > 0 || fr.pred_count > 0) out.frames.push_back(fr);
     }
     scenes_.push_back(std::move(out));
   }
@@ -101,30 +99,40 @@ ThresholdMetrics ClassEvaluation::run(std::optional<double> threshold, std::vect
     hist.assign(scene.num_gt_ids, IdHistory{});
     std::int64_t frame_id = 0;
     for (const Frame& fr : scene.frames) {
-      hids.clear();
-      hx.clear();
-      hy.clear();
-      hp.clear();
-      hs.clear();
-      for (std::size_t j = 0; j < fr.pred_ids.size(); ++j) {
-        if (threshold && !(fr.ps[j] >= *threshold)) continue;
-        hids.push_back(fr.pred_ids[j]);
-        hx.push_back(fr.px[j]);
-        hy.push_back(fr.py[j]);
-        hp.push_back(fr.pp[j]);
-        hs.push_back(fr.ps[j]);
+      const std::span<const std::uint32_t> gt_ids(gt_ids_.data() + fr.gt_begin, fr.gt_count);
+      const GtPoint* gt = gt_.data() + fr.gt_begin;
+      const PredPoint* pred = pred_.data() + fr.pred_begin;
+      const std::uint32_t* pred_ids = pred_ids_.data() + fr.pred_begin;
+      // The kept predictions, compacted without a branch: scores fall on either side of a threshold at
+      // random, and a branch on them was mispredicted half of the time.
+      hids.resize(fr.pred_count);
+      hx.resize(fr.pred_count);
+      hy.resize(fr.pred_count);
+      hp.resize(fr.pred_count);
+      hs.resize(fr.pred_count);
+      const bool keep_all = !threshold;
+      const double floor = threshold.value_or(0.0);
+      std::size_t m = 0;
+      for (std::size_t j = 0; j < fr.pred_count; ++j) {
+        hids[m] = pred_ids[j];
+        hx[m] = pred[j].x;
+        hy[m] = pred[j].y;
+        hp[m] = pred[j].pp;
+        hs[m] = pred[j].score;
+        m += (keep_all || pred[j].score >= floor) ? 1 : 0;
       }
-      const std::size_t n = fr.gt_ids.size(), m = hids.size();
+      hids.resize(m);
+      const std::size_t n = gt_ids.size();
       if (n == 0 && m == 0) continue;
       dist.resize(n * m);
       for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t j = 0; j < m; ++j) {
-          const double dd = center_distance(fr.gx[i], fr.gy[i], fr.gg[i], hx[j], hy[j], hp[j],
+          const double dd = center_distance(gt[i].x, gt[i].y, gt[i].gg, hx[j], hy[j], hp[j],
                                             product_rounding(rounding_, n, m, i, j));
           dist[i * m + j] = dd >= gate ? kNaN : dd;
         }
       }
-      acc.update(fr.gt_ids, hids, dist, ev);
+      acc.update(gt_ids, hids, dist, ev);
       for (std::size_t i = 0; i < n; ++i) {
         const bool hit = ev.gt[i] != GtEvent::miss;
         if (ev.gt[i] == GtEvent::match)
@@ -133,7 +141,7 @@ ThresholdMetrics ClassEvaluation::run(std::optional<double> threshold, std::vect
           ++ids;
         else
           ++fn;
-        hist[fr.gt_ids[i]].add(frame_id, hit);
+        hist[gt_ids[i]].add(frame_id, hit);
       }
       for (std::size_t j = 0; j < m; ++j) fp += ev.hyp_event[j] == 0 ? 1 : 0;
       d_column.insert(d_column.end(), ev.noraw_distances.begin(), ev.noraw_distances.end());

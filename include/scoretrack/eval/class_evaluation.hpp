@@ -2,6 +2,7 @@
 // The devkit's TrackingEvaluation for one class: score thresholds from the recall targets, one MOT
 // matching run per distinct threshold, and the num_thresholds-entry metric arrays.
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -51,16 +52,25 @@ class ClassEvaluation {
   ClassMetricData assemble(const std::vector<ThresholdMetrics>& runs) const;
 
  private:
+  // The class's boxes of all frames in flat arrays, frame after frame: each run streams through
+  // them in order (a vector per frame and field scattered them over the heap, and the runs waited on
+  // memory). A frame is its ranges in those arrays.
+  struct GtPoint {
+    double x, y, gg;  // gg: the squared norm, as scikit-learn precomputes it
+  };
+  struct PredPoint {
+    double x, y, pp, score;
+  };
   struct Frame {
-    std::vector<std::uint32_t> gt_ids;
-    std::vector<double> gx, gy, gg;  // gg: squared norms, as scikit-learn precomputes them
-    std::vector<std::uint32_t> pred_ids;
-    std::vector<double> px, py, pp, ps;
+    std::uint32_t gt_begin, gt_count, pred_begin, pred_count;
   };
   struct Scene {
     std::uint32_t num_gt_ids = 0;
     std::vector<Frame> frames;
   };
+  std::vector<std::uint32_t> gt_ids_, pred_ids_;
+  std::vector<GtPoint> gt_;
+  std::vector<PredPoint> pred_;
   std::vector<Scene> scenes_;
   const EvalConfig* cfg_;
   MotmetricsCompat compat_;
