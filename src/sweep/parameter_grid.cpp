@@ -1,5 +1,7 @@
 #include "scoretrack/sweep/parameter_grid.hpp"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -67,6 +69,36 @@ std::vector<std::string> values_from_text(std::string_view text, const std::stri
         concat(source, ": ", excerpt(name), ": a range is START:STOP:STEP, got '", excerpt(text), "'"));
   }
   return range_values(parts[0], parts[1], parts[2], concat(source, ": ", name));
+}
+
+// decay, score_update and score_model act in the score lifecycle only, and validate refuses them in the
+// count one: each combination of the grid's values of these keys and lifecycle is applied to the base and
+// validated (the other axes cannot change the outcome), so that a grid with any such point is refused as a
+// whole, before any work and in every shard alike. At most the grid's size, which --max-configs bounds.
+void check_lifecycle_keys(const tracking::TrackerConfig& base, const std::vector<GridAxis>& axes) {
+  constexpr std::array<std::string_view, 4> kKeys = {"lifecycle", "decay", "score_update", "score_model"};
+  std::vector<const GridAxis*> coupled;
+  for (const auto& a : axes) {
+    if (std::find(kKeys.begin(), kKeys.end(), a.name) != kKeys.end()) coupled.push_back(&a);
+  }
+  std::vector<std::size_t> at(coupled.size(), 0);
+  while (true) {
+    tracking::TrackerConfig probe = base;
+    std::string point;
+    try {
+      for (std::size_t k = 0; k < coupled.size(); ++k) {
+        const std::string& v = coupled[k]->values[at[k]];
+        point += concat(point.empty() ? "" : " ", excerpt(coupled[k]->name), "=", excerpt(v));
+        tracking::set_parameter(probe, coupled[k]->name, v);
+      }
+      tracking::validate(probe);
+    } catch (const ConfigError& e) {
+      throw ConfigError(concat("grid: ", point.empty() ? "the base config" : point, ": ", e.what()));
+    }
+    std::size_t k = coupled.size();
+    while (k > 0 && ++at[k - 1] == coupled[k - 1]->values.size()) at[--k] = 0;
+    if (k == 0) return;
+  }
 }
 
 }  // namespace
@@ -238,6 +270,7 @@ ParameterGrid make_grid(tracking::TrackerConfig base, std::vector<GridAxis> axes
       }
     }
   }
+  check_lifecycle_keys(base, grid.axes());
   return grid;
 }
 

@@ -82,6 +82,37 @@ std::string text(const nlohmann::json& j, const std::string& source, std::string
   return j.get<std::string>();
 }
 
+// Whether validate also checks the keys a config's lifecycle makes moot. set_parameter leaves that to
+// the caller's validate after its last parameter: flags and grid values are applied one by one, and
+// `--lifecycle count --decay 0` over a score config passes through count with its decay in between.
+enum class Checks { all, values };
+
+void check(const TrackerConfig& c, Checks checks);
+
+TrackerConfig apply_json(TrackerConfig c, const nlohmann::json& j, const std::string& source, Checks checks);
+
+std::string number_text(double v) {
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
+}
+
+// decay, score_update and score_model act in the score lifecycle only: in the count lifecycle, a value
+// other than the default would be accepted and ignored. "" when `c` has none.
+std::string moot_lifecycle_key(const TrackerConfig& c) {
+  if (c.lifecycle != Lifecycle::count) return {};
+  std::string what;
+  if (c.decay != 0.0)
+    what = "decay " + number_text(c.decay);
+  else if (c.score_update != ScoreUpdate::multiplication)
+    what = "score_update " + std::string(score_update_name(c.score_update));
+  else if (!c.score_model.empty())
+    what = "score_model " + excerpt(c.score_model);
+  else
+    return {};
+  return what + " applies to the score lifecycle only (lifecycle is count)";
+}
+
 }  // namespace
 
 std::optional<TrackerConfig> preset(std::string_view name) {
@@ -139,6 +170,12 @@ std::optional<TrackerConfig> preset(std::string_view name) {
 }
 
 TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const std::string& source) {
+  return apply_json(std::move(c), j, source, Checks::all);
+}
+
+namespace {
+
+TrackerConfig apply_json(TrackerConfig c, const nlohmann::json& j, const std::string& source, Checks checks) {
   if (!j.is_object()) throw ConfigError(source + ": a tracker config must be a JSON object");
   if (const auto p = j.find("preset"); p != j.end()) {
     const auto base = preset(text(*p, source, "preset"));
@@ -255,7 +292,9 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
         if (k == "preset" || k == "per_class" || is_whole_output_key(k))
           bad(source, place + "." + k, "cannot differ per class");
       }
-      entries.push_back({cls, class_only(apply_config_json(shared, overrides, source + " " + place), cls)});
+      // The lifecycle keys of an entry are checked with the whole config below, naming the entry.
+      entries.push_back(
+          {cls, class_only(apply_json(shared, overrides, source + " " + place, Checks::values), cls)});
     }
   } else {
     // Shared keys set later (flags, grids) apply to every class's own tracker too.
@@ -266,14 +305,16 @@ TrackerConfig apply_config_json(TrackerConfig c, const nlohmann::json& j, const 
     for (const char* k : kWholeOutputKeys) shared_keys.erase(k);
     for (auto& e : c.per_class) {
       if (!shared_keys.empty())
-        e.config = class_only(apply_config_json(e.config, shared_keys, source), e.cls);
+        e.config = class_only(apply_json(e.config, shared_keys, source, Checks::values), e.cls);
     }
     entries = std::move(c.per_class);
   }
   c.per_class = std::move(entries);
-  validate(c);
+  check(c, checks);
   return c;
 }
+
+}  // namespace
 
 TrackerConfig class_only(TrackerConfig config, ObjectClass cls) {
   config.per_class.clear();
@@ -427,10 +468,16 @@ void set_parameter(TrackerConfig& c, std::string_view name, std::string_view val
   } else {
     j[std::string(name)] = v;
   }
-  c = apply_config_json(c, j, "parameter " + excerpt(name));
+  c = apply_json(c, j, "parameter " + excerpt(name), Checks::values);
 }
 
 void validate(const TrackerConfig& c) {
+  check(c, Checks::all);
+}
+
+namespace {
+
+void check(const TrackerConfig& c, Checks checks) {
   auto fail = [](const std::string& what) { throw ConfigError("invalid tracker config: " + what); };
   ClassSet with_own;
   for (const auto& e : c.per_class) {
@@ -441,7 +488,7 @@ void validate(const TrackerConfig& c) {
       fail("per_class." + name + ": " + name + " is not a tracked output class");
     with_own.insert(e.cls);
     if (!e.config.per_class.empty()) fail("per_class entries cannot have per_class entries");
-    validate(e.config);
+    check(e.config, Checks::values);
   }
   if (c.tracked_classes.empty()) fail("no tracked classes");
   for (std::size_t i = 0; i < kNumDetectionClasses; ++i) {
@@ -461,7 +508,19 @@ void validate(const TrackerConfig& c) {
     if (*t && !std::isfinite(**t)) fail("thresholds must be finite numbers or null");
   }
   kalman::validate(c.kalman);
+  if (checks == Checks::values) return;
+  // After the values: the shared keys first, as an entry inherits them (and so the same message). A shared
+  // tracker that is not run (every class it would write has an entry) ignores nothing.
+  if (const auto moot = moot_lifecycle_key(c);
+      !moot.empty() && (c.per_class.empty() || split_by_class(c).size() > c.per_class.size()))
+    fail(moot);
+  for (const auto& e : c.per_class) {
+    if (const auto moot = moot_lifecycle_key(e.config); !moot.empty())
+      fail("per_class." + std::string(class_name(e.cls)) + ": " + moot);
+  }
 }
+
+}  // namespace
 
 void validate_runnable(const TrackerConfig& c) {
   validate(c);

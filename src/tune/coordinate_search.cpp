@@ -63,6 +63,13 @@ std::vector<SearchKey> kalman_search_keys() {
   };
 }
 
+std::vector<SearchKey> kalman_search_keys(const tracking::TrackerConfig& base) {
+  std::vector<SearchKey> keys = kalman_search_keys();
+  if (base.lifecycle == tracking::Lifecycle::count)
+    std::erase_if(keys, [](const SearchKey& k) { return k.name == "decay"; });
+  return keys;
+}
+
 double key_value(const tracking::TrackerConfig& config, const std::string& key) {
   // Through the config's JSON, so every sweepable key reads back the way set_parameter writes it.
   nlohmann::json j = tracking::to_json(config);

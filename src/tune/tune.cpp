@@ -231,7 +231,7 @@ TuneOutcome run_tune(const TuneOptions& o) {
 
   spdlog::info("tune: stage 3/3, searching for {:.1f} min", std::max(0.0, budget - elapsed()) / 60.0);
   const SearchResult found = coordinate_search(
-      from_prior ? prior : base, from_prior ? out.prior : out.before, kalman_search_keys(), evaluate,
+      from_prior ? prior : base, from_prior ? out.prior : out.before, kalman_search_keys(base), evaluate,
       o.max_rounds, [&](const SearchProgress& p) {
         spdlog::info("tune: round {}, {}: {} configs tried, best {} {:.4f}, {:.1f} min left", p.round + 1,
                      p.key, p.evaluations + 2, metric_name(o.metric), p.best_overall,

@@ -83,9 +83,10 @@ INSTANTIATE_TEST_SUITE_P(
         PairCase{"track --config cbmot-score --score-model " SCORETRACK_SOURCE_DIR
                  "/tests/tracking/data/score_model_small.json --dump-config",
                  "track: --score-model has no effect without the learned update"},
+        // (The count lifecycle runs no score update at all: cli_lifecycle_keys_test.cpp.)
         PairCase{"track --config centerpoint --score-update learned --score-model " SCORETRACK_SOURCE_DIR
                  "/tests/tracking/data/score_model_small.json --dump-config",
-                 "track: --score-model has no effect without the learned update"},
+                 "score_update learned applies to the score lifecycle only (lifecycle is count)"},
         // Each fitting method has its own options.
         PairCase{"learn-update --pairs @/pairs.json --out @/out/m.json --method isotonic --epochs 5",
                  "learn-update: --epochs has no effect with --method isotonic"},

@@ -60,6 +60,21 @@ def test_extra_sample_is_refused_unless_ignored(detections, frames):
     assert scoretrack.track(extra, frames=frames, ignore_extra_samples=True)["results"]
 
 
+def test_score_lifecycle_keys_with_the_count_lifecycle_are_value_errors(detections, frames):
+    """decay, score_update and score_model act in the score lifecycle only: refused, not ignored."""
+    with pytest.raises(ValueError, match=r"decay 0\.3 applies to the score lifecycle only \(lifecycle is count\)"):
+        scoretrack.Tracker({"preset": "centerpoint", "decay": 0.3})
+    with pytest.raises(ValueError, match="per_class.car: score_update max applies to the score lifecycle only"):
+        scoretrack.Tracker({"preset": "cbmot-count", "per_class": {"car": {"score_update": "max"}}})
+    with pytest.raises(ValueError, match="score_update add applies to the score lifecycle only"):
+        scoretrack.track(detections, frames=frames, config={"preset": "centerpoint", "score_update": "add"})
+    # A grid with such a point is refused as a whole, before the (here missing) detections are read.
+    with pytest.raises(ValueError, match=r"grid: decay=0\.1: .*decay 0\.1 applies to the score lifecycle only"):
+        scoretrack.sweep("/nonexistent/detections.json", DATA, {"decay": [0, 0.1]}, config="centerpoint")
+    count = scoretrack.Tracker({"preset": "cbmot-score", "lifecycle": "count", "decay": 0})
+    assert count.config["lifecycle"] == "count"
+
+
 def test_bad_parameters_are_value_errors(detections, frames, cli_tracks):
     with pytest.raises(ValueError, match="decay"):
         scoretrack.Tracker({"decay": "fast"})

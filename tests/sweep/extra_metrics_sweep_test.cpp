@@ -63,7 +63,7 @@ SweepRow row_with_hota(std::uint64_t index, double hota, double idfn) {
   SweepRow r;
   r.index = index;
   r.params = {{"decay", std::to_string(index)}};
-  tracking::TrackerConfig c;
+  tracking::TrackerConfig c = *tracking::preset("cbmot-score");  // decay acts in the score lifecycle
   c.decay = 0.01 * static_cast<double>(index);
   r.config = tracking::to_json(c);
   r.metrics.fill(0.5);

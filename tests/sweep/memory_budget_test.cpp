@@ -47,19 +47,22 @@ TEST(MemoryBudget, ThisMachineReportsSomeAvailableMemory) {
 
 TEST(SweepCommand, PrintsTheMemoryPerJobAndRefusesJobsThatDoNotFit) {
   const auto dir = fresh_dir("cli_mem");
-  auto r = run_cli("sweep " + data_flags() + " --grid decay=0.1,0.2 --jobs 2 --mem 4G --out " +
-                   (dir / "ok").string());
+  auto r =
+      run_cli("sweep " + data_flags() +
+              " --config cbmot-score --grid decay=0.1,0.2 --jobs 2 --mem 4G --out " + (dir / "ok").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("per job"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(--mem)"), std::string::npos) << r.output;
 
-  r = run_cli("sweep " + data_flags() + " --grid decay=0.1,0.2 --jobs 2 --mem 60M --out " +
+  r = run_cli("sweep " + data_flags() +
+              " --config cbmot-score --grid decay=0.1,0.2 --jobs 2 --mem 60M --out " +
               (dir / "small").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--jobs 2 needs about"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "small" / "results.jsonl"));
 
-  r = run_cli("sweep " + data_flags() + " --grid decay=0.1 --mem 6X --out " + (dir / "bad").string());
+  r = run_cli("sweep " + data_flags() + " --config cbmot-score --grid decay=0.1 --mem 6X --out " +
+              (dir / "bad").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--mem"), std::string::npos) << r.output;
 }

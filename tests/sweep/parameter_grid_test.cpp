@@ -12,6 +12,11 @@ namespace {
 
 using Values = std::vector<std::string>;
 
+// decay and score_update act in the score lifecycle only: grids over them start from a score config.
+tracking::TrackerConfig score_base() {
+  return *tracking::preset("cbmot-score");
+}
+
 TEST(GridParsing, RangeWithFloatingEndpointsIncludesTheStop) {
   const auto a = parse_axis("decay=0:0.4:0.05");
   EXPECT_EQ(a.name, "decay");
@@ -52,11 +57,12 @@ TEST(GridParsing, MalformedSpecsAreConfigErrors) {
 TEST(GridValidation, UnknownParameterAndBadValuesFailBeforeWork) {
   EXPECT_THROW(make_grid({}, {parse_axis("decya=0,1")}, 100), ConfigError);
   EXPECT_THROW(make_grid({}, {parse_axis("max_distance.cra=1,2")}, 100), ConfigError);
-  EXPECT_THROW(make_grid({}, {parse_axis("score_update=mul,mult")}, 100), ConfigError);
+  EXPECT_THROW(make_grid(score_base(), {parse_axis("score_update=mul,mult")}, 100), ConfigError);
   EXPECT_THROW(make_grid({}, {parse_axis("max_age=1:2:0.5")}, 100), ConfigError);  // 1.5 is not an integer
-  EXPECT_THROW(make_grid({}, {parse_axis("decay=0:2:0.5")}, 100), ConfigError);    // decay > 1
-  EXPECT_THROW(make_grid({}, {parse_axis("decay=0,0.1"), parse_axis("decay=0.2")}, 100), ConfigError);
-  EXPECT_THROW(make_grid({}, {parse_axis("decay=0.1,0.1")}, 100), ConfigError);
+  EXPECT_THROW(make_grid(score_base(), {parse_axis("decay=0:2:0.5")}, 100), ConfigError);  // decay > 1
+  EXPECT_THROW(make_grid(score_base(), {parse_axis("decay=0,0.1"), parse_axis("decay=0.2")}, 100),
+               ConfigError);
+  EXPECT_THROW(make_grid(score_base(), {parse_axis("decay=0.1,0.1")}, 100), ConfigError);
   try {
     make_grid({}, {parse_axis("decya=0,1")}, 100);
   } catch (const ConfigError& e) {
@@ -64,15 +70,55 @@ TEST(GridValidation, UnknownParameterAndBadValuesFailBeforeWork) {
   }
 }
 
+std::string grid_refusal(const tracking::TrackerConfig& base, const std::vector<GridAxis>& axes) {
+  try {
+    make_grid(base, axes, 100);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// decay, score_update and score_model act in the score lifecycle only: a grid with any point that sets
+// one of them with the count lifecycle is refused as a whole, naming the point's values of those keys.
+TEST(GridValidation, AGridWithAnyPointThatTheCountLifecycleWouldIgnoreIsRefusedAsAWhole) {
+  const auto count = *tracking::preset("centerpoint");
+  EXPECT_EQ(
+      grid_refusal(count, {parse_axis("decay=0,0.1")}),
+      "grid: decay=0.1: invalid tracker config: decay 0.1 applies to the score lifecycle only (lifecycle is "
+      "count)");
+  EXPECT_EQ(grid_refusal(count, {parse_axis("max_age=2,3"), parse_axis("score_update=mul,max")}),
+            "grid: score_update=max: invalid tracker config: score_update max applies to the score lifecycle "
+            "only (lifecycle is count)");
+  EXPECT_EQ(
+      grid_refusal(count, {parse_axis("lifecycle=score,count"), parse_axis("decay=0,0.2")}),
+      "grid: lifecycle=count decay=0.2: invalid tracker config: decay 0.2 applies to the score lifecycle "
+      "only (lifecycle is count)");
+  // The base's own decay, left behind by a lifecycle axis.
+  EXPECT_EQ(grid_refusal(score_base(), {parse_axis("lifecycle=score,count")}),
+            "grid: lifecycle=count: invalid tracker config: decay 0.2 applies to the score lifecycle only "
+            "(lifecycle is count)");
+  // Every point valid: in any order of the axes, and over a count base when the grid makes it score.
+  EXPECT_EQ(
+      grid_refusal(count, {parse_axis("decay=0"), parse_axis("score_update=mul"), parse_axis("max_age=2,3")}),
+      "");
+  EXPECT_EQ(grid_refusal(count, {parse_axis("decay=0,0.2"), parse_axis("lifecycle=score")}), "");
+  EXPECT_EQ(grid_refusal(score_base(), {parse_axis("decay=0"), parse_axis("lifecycle=count,score")}), "");
+  const auto grid = make_grid(count, {parse_axis("decay=0,0.2"), parse_axis("lifecycle=score")}, 100);
+  EXPECT_EQ(grid.config(1).lifecycle, tracking::Lifecycle::score);
+  EXPECT_DOUBLE_EQ(grid.config(1).decay, 0.2);
+}
+
 TEST(GridValidation, GridLargerThanMaxConfigsIsRejected) {
   const auto axes =
       std::vector{parse_axis("decay=0:0.4:0.05"), parse_axis("score_update=mul,parallel,add,max")};
-  EXPECT_EQ(make_grid({}, axes, 36).size(), 36u);
-  EXPECT_THROW(make_grid({}, axes, 35), ConfigError);
+  EXPECT_EQ(make_grid(score_base(), axes, 36).size(), 36u);
+  EXPECT_THROW(make_grid(score_base(), axes, 35), ConfigError);
 }
 
 TEST(CartesianProduct, LastAxisVariesFastest) {
-  const auto grid = make_grid({}, {parse_axis("decay=0.1,0.2"), parse_axis("score_update=mul,max,add")}, 100);
+  const auto grid =
+      make_grid(score_base(), {parse_axis("decay=0.1,0.2"), parse_axis("score_update=mul,max,add")}, 100);
   ASSERT_EQ(grid.size(), 6u);
   std::vector<std::string> seen;
   for (std::uint64_t i = 0; i < grid.size(); ++i) {
@@ -86,7 +132,7 @@ TEST(CartesianProduct, LastAxisVariesFastest) {
 }
 
 TEST(CartesianProduct, EmptyGridIsTheBaseConfigAlone) {
-  tracking::TrackerConfig base;
+  tracking::TrackerConfig base = score_base();
   base.decay = 0.3;
   const auto grid = make_grid(base, {}, 1);
   ASSERT_EQ(grid.size(), 1u);
@@ -118,7 +164,8 @@ TEST(GridFile, StringsArraysAndNullsGiveAxesInFileOrder) {
 }
 
 TEST(Sharding, ShardsPartitionTheGrid) {
-  const auto grid = make_grid({}, {parse_axis("decay=0:0.4:0.05"), parse_axis("score_update=mul,max")}, 100);
+  const auto grid =
+      make_grid(score_base(), {parse_axis("decay=0:0.4:0.05"), parse_axis("score_update=mul,max")}, 100);
   for (std::uint64_t n : {1u, 2u, 3u, 7u, 40u}) {
     std::multiset<std::uint64_t> all;
     for (std::uint64_t i = 0; i < n; ++i) {
@@ -145,7 +192,7 @@ TEST(Sharding, ShardSpecIsParsedAndChecked) {
 TEST(GridValidation, APresetAxisIsRefusedAsTrackRefusesSetPreset) {
   for (const char* spec : {"preset=cbmot-score,centerpoint", "preset=cbmot-score"}) {
     try {
-      make_grid({}, {parse_axis("decay=0.1,0.2"), parse_axis(spec)}, 100);
+      make_grid(score_base(), {parse_axis("decay=0.1,0.2"), parse_axis(spec)}, 100);
       ADD_FAILURE() << spec;
     } catch (const ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find("--config NAME"), std::string::npos) << e.what();

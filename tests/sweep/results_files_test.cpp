@@ -17,7 +17,7 @@ SweepRow row(std::uint64_t index, double decay, double amota) {
   SweepRow r;
   r.index = index;
   r.params = {{"decay", format_number(decay)}, {"score_update", "mul"}};
-  tracking::TrackerConfig c;
+  tracking::TrackerConfig c = *tracking::preset("cbmot-score");  // decay acts in the score lifecycle
   c.decay = decay;
   r.config = tracking::to_json(c);
   r.metrics.fill(0.5);

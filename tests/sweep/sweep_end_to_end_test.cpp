@@ -269,7 +269,8 @@ TEST(SweepCommand, PerClassWritesTheEvaluatedCombination) {
 
 TEST(SweepCommand, BadGridsFailBeforeAnyDataIsRead) {
   const std::string missing =
-      "--detections /nonexistent/d.json --dataroot /nonexistent --out /tmp/unused_sweep_out";
+      "--detections /nonexistent/d.json --dataroot /nonexistent --config cbmot-score --out "
+      "/tmp/unused_sweep_out";
   auto r = run_cli("sweep " + missing + " --grid decya=0,1");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("decya"), std::string::npos) << r.output;
@@ -294,7 +295,8 @@ TEST(SweepCommand, DetectionsOutsideTheSplitAreRefusedUnlessIgnored) {
   det["results"]["not-a-val-sample"] = nlohmann::json::array();
   io::write_file_atomically(dir / "det.json", det.dump());
   const std::string flags = "--detections " + (dir / "det.json").string() + " --dataroot " +
-                            simulated_data().string() + " --split val --grid decay=0.1 --out ";
+                            simulated_data().string() +
+                            " --split val --config cbmot-score --grid decay=0.1 --out ";
   auto r = run_cli("sweep " + flags + (dir / "a").string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("1 samples are not in split val"), std::string::npos) << r.output;
@@ -308,7 +310,8 @@ TEST(SweepCommand, DetectionsOutsideTheSplitAreRefusedUnlessIgnored) {
   none["results"]["not-a-val-sample"] = det["results"].begin().value();
   io::write_file_atomically(dir / "none.json", none.dump());
   r = run_cli("sweep --detections " + (dir / "none.json").string() + " --dataroot " +
-              simulated_data().string() + " --split val --grid decay=0.1 --ignore-extra-samples --out " +
+              simulated_data().string() +
+              " --split val --config cbmot-score --grid decay=0.1 --ignore-extra-samples --out " +
               (dir / "c").string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("no detections for any sample of split val"), std::string::npos) << r.output;
@@ -318,7 +321,8 @@ TEST(SweepCommand, DetectionsOutsideTheSplitAreRefusedUnlessIgnored) {
 TEST(SweepCommand, AnOutputPathThatIsAFileIsRefusedBeforeAnyWork) {
   const auto dir = fresh_dir("cli_outfile");
   io::write_file_atomically(dir / "file", "x");
-  const auto r = run_cli("sweep " + data_flags() + " --grid decay=0.1 --out " + (dir / "file").string());
+  const auto r = run_cli("sweep " + data_flags() + " --config cbmot-score --grid decay=0.1 --out " +
+                         (dir / "file").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("exists and is not a directory"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("loaded"), std::string::npos) << r.output;
@@ -374,7 +378,7 @@ TEST(SweepCommand, TheKalmanTrackerWithAFusionStageScoresAsTrackFuseThenEval) {
 TEST(SweepCommand, FuseWithAConfigWithoutAFusionStageFusesAsTrackDoes) {
   const std::string samples = std::string(SCORETRACK_SOURCE_DIR) + "/data_samples";
   const std::string flags = "sweep --detections " + samples + "/detections.json --dataroot " + samples +
-                            " --split val --grid decay=0.1 --out ";
+                            " --split val --config cbmot-score --grid decay=0.1 --out ";
   const auto plain = fresh_dir("cli_fuse_plain"), fused = fresh_dir("cli_fuse_default");
   auto r = run_cli(flags + plain.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -390,8 +394,8 @@ TEST(SweepCommand, FuseWithAConfigWithoutAFusionStageFusesAsTrackDoes) {
   // The same tracklets through `track --fuse` and `eval` give the sweep's row.
   const auto out = fused / "track.json";
   r = run_cli("track --detections " + samples + "/detections.json --frames " + samples +
-              "/frames_meta.json --decay 0.1 --fuse " + samples + "/camera_tracks.json --output " +
-              out.string());
+              "/frames_meta.json --config cbmot-score --decay 0.1 --fuse " + samples +
+              "/camera_tracks.json --output " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run_cli("eval --results " + out.string() + " --dataroot " + samples +
               " --version v1.0-trainval --split val --no-cache --output-dir " + (fused / "eval").string());
@@ -410,7 +414,8 @@ TEST(SweepCommand, FusionWithoutCameraTrackletsOrWithPerClassIsRefusedBeforeLoad
       {"--config cbmot-fusion --grid decay=0.1", "--fuse CAMERA.json"},
       {"--config cbmot-fusion --grid decay=0.1 --fuse " + samples + "/camera_tracks.json --per-class",
        "--per-class"},
-      {"--grid decay=0.1 --fuse " + samples + "/camera_tracks.json --per-class", "--per-class"},
+      {"--config cbmot-score --grid decay=0.1 --fuse " + samples + "/camera_tracks.json --per-class",
+       "--per-class"},
   };
   int i = 0;
   for (const auto& [flags, message] : cases) {
@@ -427,8 +432,8 @@ TEST(SweepCommand, FusionWithoutCameraTrackletsOrWithPerClassIsRefusedBeforeLoad
   EXPECT_EQ(p.exit_code, 2) << p.output;
   EXPECT_NE(p.output.find("--config NAME"), std::string::npos) << p.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "p"));
-  const auto r = run_cli(base + "--grid decay=0.1 --fuse " + (dir / "missing.json").string() + " --out " +
-                         (dir / "m").string());
+  const auto r = run_cli(base + "--config cbmot-score --grid decay=0.1 --fuse " +
+                         (dir / "missing.json").string() + " --out " + (dir / "m").string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("missing.json"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("loaded"), std::string::npos) << r.output;
@@ -439,7 +444,8 @@ TEST(SweepCommand, AFolderInUseByAnotherSweepIsRefused) {
   const auto out = dir / "out";
   {
     const io::DirectoryLock held(out, "--out");  // another sweep, as far as the command can tell
-    const auto r = run_cli("sweep " + data_flags() + " --grid decay=0.1,0.2 --out " + out.string());
+    const auto r =
+        run_cli("sweep " + data_flags() + " --config cbmot-score --grid decay=0.1,0.2 --out " + out.string());
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("in use by another run"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
@@ -447,7 +453,8 @@ TEST(SweepCommand, AFolderInUseByAnotherSweepIsRefused) {
     EXPECT_FALSE(std::filesystem::exists(out / kResultsJsonl));
   }
   // Released (as when its holder exits, even killed): the folder is free, and no lock file stays behind.
-  const auto r = run_cli("sweep " + data_flags() + " --grid decay=0.1,0.2 --out " + out.string());
+  const auto r =
+      run_cli("sweep " + data_flags() + " --config cbmot-score --grid decay=0.1,0.2 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_results(out).size(), 2u);
   EXPECT_FALSE(std::filesystem::exists(out / io::DirectoryLock::kFileName));
@@ -459,7 +466,8 @@ TEST(SweepCommand, TwoSweepsStartedAtOnceOnOneFolderNeverInterleave) {
   const auto dir = fresh_dir("cli_two_at_once");
   const auto out = dir / "out";
   const std::string cmd = std::string(SCORETRACK_BINARY) + " -q sweep " + data_flags() +
-                          " --grid decay=0.05,0.1,0.15,0.2 --jobs 1 --out " + out.string();
+                          " --config cbmot-score --grid decay=0.05,0.1,0.15,0.2 --jobs 1 --out " +
+                          out.string();
   scoretrack::testing::run_shell("(" + cmd + " > " + (dir / "1.log").string() + " 2>&1; echo $? > " +
                                  (dir / "1.rc").string() + ") & (" + cmd + " > " + (dir / "2.log").string() +
                                  " 2>&1; echo $? > " + (dir / "2.rc").string() + ") & wait");
@@ -485,7 +493,10 @@ TEST(SweepCommand, TwoSweepsStartedAtOnceOnOneFolderNeverInterleave) {
 TEST(SweepMerge, AShardASweepIsStillWritingIsRefusedAndNothingIsWritten) {
   const auto dir = fresh_dir("merge_locked");
   const auto shard = dir / "shard", merged = dir / "merged";
-  ASSERT_EQ(run_cli("sweep " + data_flags() + " --grid decay=0.1 --out " + shard.string()).exit_code, 0);
+  ASSERT_EQ(
+      run_cli("sweep " + data_flags() + " --config cbmot-score --grid decay=0.1 --out " + shard.string())
+          .exit_code,
+      0);
   {
     const io::DirectoryLock running(shard, "--out");  // a sweep still writing the shard
     const auto r = run_cli("sweep merge " + shard.string() + " --out " + merged.string());
@@ -505,10 +516,14 @@ TEST(SweepMerge, AShardASweepIsStillWritingIsRefusedAndNothingIsWritten) {
 TEST(SweepMerge, NoSweepStartsOnAShardWhileAMergeReadsIt) {
   const auto dir = fresh_dir("merge_reading");
   const auto shard = dir / "shard";
-  ASSERT_EQ(run_cli("sweep " + data_flags() + " --grid decay=0.1 --out " + shard.string()).exit_code, 0);
+  ASSERT_EQ(
+      run_cli("sweep " + data_flags() + " --config cbmot-score --grid decay=0.1 --out " + shard.string())
+          .exit_code,
+      0);
   const auto before = read_bytes(shard / kResultsJsonl);
   const io::DirectoryReadLock reading(shard, "sweep merge");  // a merge reading the shard
-  const auto r = run_cli("sweep " + data_flags() + " --grid decay=0.1,0.2 --out " + shard.string());
+  const auto r =
+      run_cli("sweep " + data_flags() + " --config cbmot-score --grid decay=0.1,0.2 --out " + shard.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("in use by another run"), std::string::npos) << r.output;
   EXPECT_EQ(read_bytes(shard / kResultsJsonl), before);
@@ -517,12 +532,14 @@ TEST(SweepMerge, NoSweepStartsOnAShardWhileAMergeReadsIt) {
 TEST(SweepMerge, AnOutputFolderThatIsAlsoAnInputIsMergedIntoInPlace) {
   const auto dir = fresh_dir("merge_in_place");
   const auto a = dir / "a", b = dir / "b";
-  ASSERT_EQ(
-      run_cli("sweep " + data_flags() + " --grid decay=0.1,0.2 --shard 0/2 --out " + a.string()).exit_code,
-      0);
-  ASSERT_EQ(
-      run_cli("sweep " + data_flags() + " --grid decay=0.1,0.2 --shard 1/2 --out " + b.string()).exit_code,
-      0);
+  ASSERT_EQ(run_cli("sweep " + data_flags() +
+                    " --config cbmot-score --grid decay=0.1,0.2 --shard 0/2 --out " + a.string())
+                .exit_code,
+            0);
+  ASSERT_EQ(run_cli("sweep " + data_flags() +
+                    " --config cbmot-score --grid decay=0.1,0.2 --shard 1/2 --out " + b.string())
+                .exit_code,
+            0);
   const auto r = run_cli("sweep merge " + a.string() + " " + b.string() + " --out " + a.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_results(a).size(), 2u);

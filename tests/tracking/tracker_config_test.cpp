@@ -43,7 +43,8 @@ TEST(TrackerConfig, UnknownKeysAndBadValuesAreErrorsNamingTheKey) {
   };
   EXPECT_NE(bad(R"({"decayy": 0.1})").find("decayy"), std::string::npos);
   EXPECT_NE(bad(R"({"decay": "x"})").find("decay"), std::string::npos);
-  EXPECT_NE(bad(R"({"decay": 1.5})").find("decay"), std::string::npos);
+  EXPECT_NE(bad(R"({"preset": "cbmot-score", "decay": 1.5})").find("decay must be in [0, 1]"),
+            std::string::npos);
   EXPECT_NE(bad(R"({"max_distance": {"plane": 2}})").find("plane"), std::string::npos);
   EXPECT_NE(bad(R"({"score_update": "neural"})").find("score_update"), std::string::npos);
   EXPECT_NE(bad(R"({"max_age": 0})").find("max_age"), std::string::npos);
@@ -120,11 +121,11 @@ TEST(TrackerConfig, SplitByClassGivesTheSharedTrackerThenOnePerClass) {
 
 TEST(TrackerConfig, PerClassEntriesThatCannotWorkAreErrors) {
   const char* bad[] = {
-      R"({"per_class": {"barrier": {}}})",                        // not written
-      R"({"per_class": {"plane": {}}})",                          // not a class
-      R"({"per_class": {"car": {"tracked_classes": ["bus"]}}})",  // classes are fixed per entry
-      R"({"per_class": {"car": {"max_boxes_per_sample": 10}}})",  // one limit per sample
-      R"({"per_class": {"car": {"decay": 2}}})",                  // out of range
+      R"({"per_class": {"barrier": {}}})",                                 // not written
+      R"({"per_class": {"plane": {}}})",                                   // not a class
+      R"({"per_class": {"car": {"tracked_classes": ["bus"]}}})",           // classes are fixed per entry
+      R"({"per_class": {"car": {"max_boxes_per_sample": 10}}})",           // one limit per sample
+      R"({"preset": "cbmot-score", "per_class": {"car": {"decay": 2}}})",  // out of range
       R"({"per_class": ["car"]})",
   };
   for (const char* text : bad)

@@ -82,5 +82,40 @@ TEST(CoordinateSearch, IsDeterministicAndStopsWhenTheBudgetIsSpent) {
   EXPECT_GE(cut.score.overall, objective(base).overall);  // never worse than the start
 }
 
+// decay acts in the score lifecycle only: from a count-lifecycle base it is not searched, and the search
+// runs its rounds without ever trying a config validate would refuse.
+TEST(CoordinateSearch, ACountLifecycleBaseSearchesEveryKeyButDecay) {
+  auto base = kalman_base();
+  const auto names = [](const std::vector<SearchKey>& keys) {
+    std::vector<std::string> out;
+    for (const auto& k : keys) out.push_back(k.name);
+    return out;
+  };
+  auto all = names(kalman_search_keys());
+  EXPECT_EQ(names(kalman_search_keys(base)), all);  // the score lifecycle: decay too
+  tracking::set_parameter(base, "lifecycle", "count");
+  tracking::set_parameter(base, "decay", "0");
+  tracking::validate(base);
+  std::erase(all, "decay");
+  EXPECT_EQ(names(kalman_search_keys(base)), all);
+
+  std::size_t calls = 0;
+  const BatchEvaluator evaluate = [&](const std::vector<tracking::TrackerConfig>& configs) {
+    std::vector<std::optional<Score>> out;
+    for (const auto& c : configs) {
+      ++calls;
+      EXPECT_NO_THROW(tracking::validate(c));
+      EXPECT_EQ(c.decay, 0.0);
+      out.push_back(objective(c));
+    }
+    return out;
+  };
+  const auto result = coordinate_search(base, objective(base), kalman_search_keys(base), evaluate, 3);
+  EXPECT_EQ(result.rounds, 3u);
+  EXPECT_EQ(result.evaluations, calls);
+  EXPECT_GT(calls, 0u);
+  EXPECT_EQ(result.config.lifecycle, tracking::Lifecycle::count);
+}
+
 }  // namespace
 }  // namespace scoretrack::tune

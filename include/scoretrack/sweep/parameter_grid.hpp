@@ -63,8 +63,9 @@ class ParameterGrid {
 };
 
 // All checks before any work starts: duplicate axes, empty axes, unknown parameter names and values the
-// tracker rejects (each value applied to the base config), and a product above `max_configs`.
-// Throws ConfigError.
+// tracker rejects (each value applied to the base config), a product above `max_configs`, and any
+// combination of the lifecycle, decay, score_update and score_model axes that validate refuses (decay
+// with the count lifecycle): a grid with one such point is refused as a whole. Throws ConfigError.
 ParameterGrid make_grid(tracking::TrackerConfig base, std::vector<GridAxis> axes, std::uint64_t max_configs);
 
 // "--shard i/N" (0 <= i < N): configuration k belongs to shard k mod N.

@@ -94,9 +94,14 @@ TrackerConfig load_config(const std::string& name_or_path);
 nlohmann::json to_json(const TrackerConfig& config);
 
 // Sets one parameter from its textual form, as a grid or a flag gives it ("decay", "max_distance.car",
-// "score_update", ...). Throws ConfigError for an unknown name or a bad value.
+// "score_update", ...). Throws ConfigError for an unknown name or a bad value. Whether the parameters fit
+// together (decay with the count lifecycle) is left to validate, which the caller runs after the last one:
+// parameters set one by one may pass through such a state (--lifecycle count --decay 0 over cbmot-score).
 void set_parameter(TrackerConfig& config, std::string_view name, std::string_view value);
 
+// Throws ConfigError for a value out of range and for a key the config's own choices make moot: with the
+// count lifecycle, a decay other than 0, a score_update other than mul, or a score_model (these act in the
+// score lifecycle only), in the shared parameters (when a shared tracker runs) or a per_class entry.
 void validate(const TrackerConfig& config);
 // A tracker can run the config: validate, and score_update "learned" in the score lifecycle has a model
 // (the check is left out of validate so that a preset can be loaded before its model is given).

@@ -40,6 +40,9 @@ struct SearchKey {
 // Kalman tracker keys: measurement and process noise, gate and search radius, score floor, the two-stage
 // split, and the shared decay and activation threshold.
 std::vector<SearchKey> kalman_search_keys();
+// The keys worth searching from `base`: kalman_search_keys() without decay when base's lifecycle is count
+// (where decay acts not and validate refuses any value but 0).
+std::vector<SearchKey> kalman_search_keys(const tracking::TrackerConfig& base);
 
 struct SearchProgress {
   std::size_t round = 0;
