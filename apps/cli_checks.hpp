@@ -55,4 +55,16 @@ inline void refuse_given(const CLI::App* cmd, std::initializer_list<const char*>
     if (cmd->count(flag)) throw ConfigError(cmd->get_name() + ": " + flag + " has no effect " + why);
 }
 
+// Runs the last check of a config assembled from `--config NAME` and flags; its error names the config
+// (a flag's own value errors name the flag's parameter already).
+template <typename Check>
+void check_assembled_config(const std::string& config_name, Check&& check) {
+  try {
+    check();
+  } catch (const ConfigError& e) {
+    if (config_name.empty()) throw;
+    throw ConfigError("--config " + excerpt(config_name) + " with the options given: " + e.what());
+  }
+}
+
 }  // namespace scoretrack::app

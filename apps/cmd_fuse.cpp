@@ -46,7 +46,7 @@ tracking::TrackerConfig fuse_config(const FuseArgs& a) {
     tracking::set_parameter(c, name, value);
   }
   a.fusion.apply(c);
-  tracking::validate(c);
+  check_assembled_config(a.config, [&] { tracking::validate(c); });
   return c;
 }
 

@@ -72,7 +72,7 @@ tracking::TrackerConfig effective_config(const TrackArgs& a) {
   }
   a.fusion.apply(c);
   if (!a.fuse.empty() && !c.fusion) c.fusion = tracking::FusionConfig{};  // main.py's defaults
-  tracking::validate_runnable(c);
+  check_assembled_config(a.config, [&] { tracking::validate_runnable(c); });
   return c;
 }
 
@@ -108,18 +108,6 @@ void run_track_and_fuse(const TrackArgs& a, const tracking::TrackerConfig& confi
 
 void run_track(const TrackArgs& a, const CLI::App* cmd) {
   const auto config = effective_config(a);
-  if (!a.score_model.empty()) {
-    // The model is the learned update's, which only the score lifecycle runs: otherwise it is ignored.
-    const auto learned = [](const tracking::TrackerConfig& t) {
-      return t.lifecycle == tracking::Lifecycle::score && t.score_update == tracking::ScoreUpdate::learned;
-    };
-    bool used = learned(config);
-    for (const auto& e : config.per_class) used = used || learned(e.config);
-    if (!used)
-      throw ConfigError(
-          "track: --score-model has no effect without the learned update (--lifecycle score --score-update "
-          "learned)");
-  }
   if (a.dump_config) {
     // Without --output only the config is printed: what the run would read is ignored.
     if (a.output.empty()) {

@@ -97,10 +97,16 @@ std::string number_text(double v) {
   return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
 }
 
-// decay, score_update and score_model act in the score lifecycle only: in the count lifecycle, a value
-// other than the default would be accepted and ignored. "" when `c` has none.
+// decay, score_update and score_model act in the score lifecycle only, and score_model with score_update
+// learned only: elsewhere a value other than the default would be accepted and ignored. "" when `c` has
+// none.
 std::string moot_lifecycle_key(const TrackerConfig& c) {
-  if (c.lifecycle != Lifecycle::count) return {};
+  if (c.lifecycle != Lifecycle::count) {
+    // The same for a model beside another update: only score_update learned reads it.
+    if (c.score_model.empty() || c.score_update == ScoreUpdate::learned) return {};
+    return "score_model " + excerpt(c.score_model) + " is read by score_update learned only (score_update is " +
+           std::string(score_update_name(c.score_update)) + ")";
+  }
   std::string what;
   if (c.decay != 0.0)
     what = "decay " + number_text(c.decay);
@@ -310,7 +316,11 @@ TrackerConfig apply_json(TrackerConfig c, const nlohmann::json& j, const std::st
     entries = std::move(c.per_class);
   }
   c.per_class = std::move(entries);
-  check(c, checks);
+  try {
+    check(c, checks);
+  } catch (const ConfigError& e) {
+    throw ConfigError(source + ": " + e.what());  // the file (or parameter) that made it invalid
+  }
   return c;
 }
 

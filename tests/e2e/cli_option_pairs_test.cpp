@@ -82,7 +82,7 @@ INSTANTIATE_TEST_SUITE_P(
         // The learned update's model, given to a config that never runs it.
         PairCase{"track --config cbmot-score --score-model " SCORETRACK_SOURCE_DIR
                  "/tests/tracking/data/score_model_small.json --dump-config",
-                 "track: --score-model has no effect without the learned update"},
+                 "is read by score_update learned only (score_update is mul)"},
         // (The count lifecycle runs no score update at all: cli_lifecycle_keys_test.cpp.)
         PairCase{"track --config centerpoint --score-update learned --score-model " SCORETRACK_SOURCE_DIR
                  "/tests/tracking/data/score_model_small.json --dump-config",

@@ -31,13 +31,14 @@ const char* const kCountBases[] = {R"({"preset": "centerpoint"})",
 struct KeyCase {
   nlohmann::json value;  // {key: value}
   std::string named;     // how the message names it
+  nlohmann::json acts;   // what else the key needs to act in the score lifecycle
 };
 
 std::vector<KeyCase> score_keys() {
   return {{{{"decay", 0.3}}, "decay 0.3"},
           {{{"score_update", "max"}}, "score_update max"},
           {{{"score_update", "learned"}}, "score_update learned"},
-          {{{"score_model", kSmallModel}}, "score_model " + kSmallModel}};
+          {{{"score_model", kSmallModel}}, "score_model " + kSmallModel, {{"score_update", "learned"}}}};
 }
 
 TEST(LifecycleKeys, EachScoreKeyIsRefusedWithTheCountLifecycleInBothTrackersNamingTheKey) {
@@ -46,10 +47,11 @@ TEST(LifecycleKeys, EachScoreKeyIsRefusedWithTheCountLifecycleInBothTrackersNami
     for (const auto& k : score_keys()) {
       nlohmann::json j = nlohmann::json::parse(base);
       j.update(k.value);
-      EXPECT_EQ(refusal(j), "invalid tracker config: " + k.named +
+      EXPECT_EQ(refusal(j), "cfg.json: invalid tracker config: " + k.named +
                                 " applies to the score lifecycle only (lifecycle is count)")
           << j.dump();
       j["lifecycle"] = "score";  // where they act, they are accepted
+      if (!k.acts.is_null()) j.update(k.acts);
       EXPECT_EQ(refusal(j), "") << j.dump();
     }
   }
@@ -60,10 +62,11 @@ TEST(LifecycleKeys, APerClassEntryIsCheckedWithItsOwnLifecycle) {
     for (const auto& k : score_keys()) {
       nlohmann::json j = nlohmann::json::parse(base);
       j["per_class"]["car"] = k.value;
-      EXPECT_EQ(refusal(j), "invalid tracker config: per_class.car: " + k.named +
+      EXPECT_EQ(refusal(j), "cfg.json: invalid tracker config: per_class.car: " + k.named +
                                 " applies to the score lifecycle only (lifecycle is count)")
           << j.dump();
       j["per_class"]["car"]["lifecycle"] = "score";
+      if (!k.acts.is_null()) j["per_class"]["car"].update(k.acts);
       EXPECT_EQ(refusal(j), "") << j.dump();
     }
   }
@@ -71,8 +74,8 @@ TEST(LifecycleKeys, APerClassEntryIsCheckedWithItsOwnLifecycle) {
   EXPECT_EQ(
       refusal(nlohmann::json::parse(
           R"({"preset": "cbmot-score", "per_class": {"car": {"lifecycle": "count"}}})")),
-      "invalid tracker config: per_class.car: decay 0.2 applies to the score lifecycle only (lifecycle is "
-      "count)");
+      "cfg.json: invalid tracker config: per_class.car: decay 0.2 applies to the score lifecycle only "
+      "(lifecycle is count)");
   EXPECT_EQ(refusal(nlohmann::json::parse(
                 R"({"preset": "cbmot-score", "per_class": {"car": {"lifecycle": "count", "decay": 0}}})")),
             "");
@@ -82,7 +85,7 @@ TEST(LifecycleKeys, TheSharedKeysAreNamedFirstAndASharedTrackerThatNeverRunsIgno
   // An entry inherits the shared decay: the message names the shared key, where it was given.
   EXPECT_EQ(
       refusal(nlohmann::json::parse(R"({"preset": "centerpoint", "decay": 0.3, "per_class": {"car": {}}})")),
-      "invalid tracker config: decay 0.3 applies to the score lifecycle only (lifecycle is count)");
+      "cfg.json: invalid tracker config: decay 0.3 applies to the score lifecycle only (lifecycle is count)");
   // Every written class has a score entry of its own: the shared count tracker is not run, and its decay
   // is the entries' (split_by_class).
   nlohmann::json j = nlohmann::json::parse(R"({"preset": "centerpoint", "decay": 0.3})");
@@ -91,6 +94,18 @@ TEST(LifecycleKeys, TheSharedKeysAreNamedFirstAndASharedTrackerThatNeverRunsIgno
   EXPECT_EQ(refusal(j), "") << j.dump();
   j["per_class"].erase("bicycle");
   EXPECT_NE(refusal(j).find("decay 0.3 applies to the score lifecycle only"), std::string::npos) << j.dump();
+}
+
+// A model beside an update other than the learned one is not read either.
+TEST(LifecycleKeys, AScoreModelIsRefusedBesideAnUpdateThatDoesNotReadIt) {
+  nlohmann::json j = {{"preset", "cbmot-score"}, {"score_model", kSmallModel}};
+  EXPECT_EQ(refusal(j), "cfg.json: invalid tracker config: score_model " + kSmallModel +
+                            " is read by score_update learned only (score_update is mul)");
+  j["score_update"] = "learned";
+  EXPECT_EQ(refusal(j), "");
+  j["per_class"]["car"] = {{"score_update", "max"}};  // the entry inherits the model it does not read
+  EXPECT_EQ(refusal(j), "cfg.json: invalid tracker config: per_class.car: score_model " + kSmallModel +
+                            " is read by score_update learned only (score_update is max)");
 }
 
 // Flags and grid values are set one by one: the combination is validate's, after the last one.
