@@ -71,11 +71,10 @@ TEST(LifecycleKeys, APerClassEntryIsCheckedWithItsOwnLifecycle) {
     }
   }
   // An entry that switches to the count lifecycle leaves the shared score keys behind: it sets them too.
-  EXPECT_EQ(
-      refusal(nlohmann::json::parse(
-          R"({"preset": "cbmot-score", "per_class": {"car": {"lifecycle": "count"}}})")),
-      "cfg.json: invalid tracker config: per_class.car: decay 0.2 applies to the score lifecycle only "
-      "(lifecycle is count)");
+  EXPECT_EQ(refusal(nlohmann::json::parse(
+                R"({"preset": "cbmot-score", "per_class": {"car": {"lifecycle": "count"}}})")),
+            "cfg.json: invalid tracker config: per_class.car: decay 0.2 applies to the score lifecycle only "
+            "(lifecycle is count)");
   EXPECT_EQ(refusal(nlohmann::json::parse(
                 R"({"preset": "cbmot-score", "per_class": {"car": {"lifecycle": "count", "decay": 0}}})")),
             "");
