@@ -104,7 +104,8 @@ std::string moot_lifecycle_key(const TrackerConfig& c) {
   if (c.lifecycle != Lifecycle::count) {
     // The same for a model beside another update: only score_update learned reads it.
     if (c.score_model.empty() || c.score_update == ScoreUpdate::learned) return {};
-    return "score_model " + excerpt(c.score_model) + " is read by score_update learned only (score_update is " +
+    return "score_model " + excerpt(c.score_model) +
+           " is read by score_update learned only (score_update is " +
            std::string(score_update_name(c.score_update)) + ")";
   }
   std::string what;
