@@ -28,4 +28,11 @@ inline CommandResult run(const std::string& args) {
   return run_shell(std::string(SCORETRACK_BINARY) + " " + args);
 }
 
+// `args` with every "@" replaced by `folder`: command lines written against a test's scratch folder.
+inline std::string with_folder(std::string args, const std::string& folder) {
+  for (std::size_t at = args.find('@'); at != std::string::npos; at = args.find('@', at + folder.size()))
+    args.replace(at, 1, folder);
+  return args;
+}
+
 }  // namespace scoretrack::testing

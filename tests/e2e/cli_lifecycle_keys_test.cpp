@@ -16,6 +16,7 @@ namespace {
 
 using scoretrack::testing::run;
 using scoretrack::testing::TempDir;
+using scoretrack::testing::with_folder;
 
 #define SAMPLES SCORETRACK_SOURCE_DIR "/data_samples"
 // A detection file that does not exist: a command that read it before refusing would exit 3, not 2.
@@ -29,12 +30,6 @@ struct MootCase {
 
 void PrintTo(const MootCase& c, std::ostream* os) {
   *os << c.args;
-}
-
-std::string with_folder(std::string args, const std::string& folder) {
-  for (std::size_t at = args.find('@'); at != std::string::npos; at = args.find('@', at + folder.size()))
-    args.replace(at, 1, folder);
-  return args;
 }
 
 class CountLifecycleKey : public ::testing::TestWithParam<MootCase> {};

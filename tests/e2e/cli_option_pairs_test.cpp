@@ -15,6 +15,7 @@ namespace {
 
 using scoretrack::testing::run;
 using scoretrack::testing::TempDir;
+using scoretrack::testing::with_folder;
 
 struct PairCase {
   const char* args;     // "@" stands for a fresh folder; @/out must not appear
@@ -23,12 +24,6 @@ struct PairCase {
 
 void PrintTo(const PairCase& c, std::ostream* os) {
   *os << c.args;
-}
-
-std::string with_folder(std::string args, const std::string& folder) {
-  for (std::size_t at = args.find('@'); at != std::string::npos; at = args.find('@', at + folder.size()))
-    args.replace(at, 1, folder);
-  return args;
 }
 
 class IgnoredOptionPair : public ::testing::TestWithParam<PairCase> {};
