@@ -20,6 +20,7 @@
 #include "scoretrack/eval/eval_config.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/directory_lock.hpp"
+#include "scoretrack/sweep/input_fingerprint.hpp"
 #include "scoretrack/sweep/memory_budget.hpp"
 #include "scoretrack/sweep/per_class_selection.hpp"
 #include "scoretrack/sweep/results_files.hpp"
@@ -155,9 +156,22 @@ void run_sweep(const SweepArgs& a) {
   if (!a.fuse.empty() && !std::filesystem::is_regular_file(a.fuse))
     throw InputError(a.fuse, "", "camera tracklet file (--fuse) does not exist");
   const std::filesystem::path out = a.out;
+  const sweep::SweepInputRequest request{.detections = a.detections,
+                                         .dataroot = a.dataroot,
+                                         .version = a.version,
+                                         .split = a.split,
+                                         .eval_config = a.eval_config,
+                                         .camera = a.fuse,
+                                         .gt_cache = a.cache.options(),
+                                         .on_ground_truth = nullptr};
+  const auto fingerprint = sweep::input_fingerprint(request);
   // One sweep at a time per folder: a second one would interleave its rows with ours.
   const io::DirectoryLock lock(out, "--out");
-  auto plan = sweep::plan_sweep(grid, shard, sweep::read_results(out), extra_metrics);
+  // Rows are matched by tracker config only: those of other inputs must not pass for done.
+  auto recorded = sweep::read_input_fingerprint(out);
+  auto previous = sweep::read_results(out);
+  sweep::check_resume_inputs(out, recorded, fingerprint, !previous.empty());
+  auto plan = sweep::plan_sweep(grid, shard, std::move(previous), extra_metrics);
   const std::size_t shard_size = plan.todo.size() + plan.done.size();
   if (!plan.foreign.empty()) {
     spdlog::warn(
@@ -179,15 +193,9 @@ void run_sweep(const SweepArgs& a) {
     const auto on_ground_truth = [&](const eval::GroundTruth& gt) {
       jobs = checked_jobs(a, gt, std::max<std::size_t>(1, plan.todo.size()));
     };
-    const sweep::SweepInputRequest request{.detections = a.detections,
-                                           .dataroot = a.dataroot,
-                                           .version = a.version,
-                                           .split = a.split,
-                                           .eval_config = a.eval_config,
-                                           .camera = a.fuse,
-                                           .gt_cache = a.cache.options(),
-                                           .on_ground_truth = on_ground_truth};
-    inputs = sweep::load_sweep_inputs(request);
+    auto load = request;
+    load.on_ground_truth = on_ground_truth;
+    inputs = sweep::load_sweep_inputs(load);
     data = inputs->data();
     data.extra_metrics = extra_metrics;
     const auto& ds = inputs->detections.stats();
@@ -196,7 +204,7 @@ void run_sweep(const SweepArgs& a) {
         "boxes)",
         inputs->gt.scenes.size(), inputs->gt.num_samples(), ds.boxes, since(t0),
         inputs->detections.memory_bytes() / 1e6);
-    sweep::check_sweep_inputs(*inputs, request, a.ignore_extra);
+    sweep::check_sweep_inputs(*inputs, load, a.ignore_extra);
   }
 
   auto all_rows = [&](const std::vector<sweep::SweepRow>& finished) {
@@ -227,12 +235,21 @@ void run_sweep(const SweepArgs& a) {
     spdlog::info("sweep: {}/{} configurations, {:.1f} s, ETA {:.1f} s", done, total, elapsed, eta);
   };
   options.checkpoint_seconds = a.checkpoint_every;
+  // The fingerprint goes in with the first rows (results never without it; a failed first run leaves
+  // nothing).
+  const auto save = [&](const std::vector<sweep::SweepRow>& rows) {
+    if (!recorded) {
+      sweep::write_input_fingerprint(out, fingerprint);
+      recorded = fingerprint;
+    }
+    sweep::write_results(out, rows);
+  };
   options.checkpoint = [&](const std::vector<sweep::SweepRow>& finished) {
-    sweep::write_results(out, with_foreign(all_rows(finished)));
+    save(with_foreign(all_rows(finished)));
   };
   const auto run = sweep::run_configurations(data, grid, plan.todo, options);
   const auto rows = sweep::merge_rows(all_rows(run.rows));
-  sweep::write_results(out, with_foreign(rows));
+  save(with_foreign(rows));
   if (!run.rows.empty()) {
     const double n = static_cast<double>(run.rows.size());
     spdlog::info(
@@ -299,6 +316,8 @@ void run_merge(const MergeArgs& a) {
     if (!std::filesystem::equivalent(d, a.out, ec))
       read_locks.push_back(std::make_unique<io::DirectoryReadLock>(d, "sweep merge"));
   }
+  // Rows are identified by config only: folders of other inputs would drop each other's rows as duplicates.
+  const auto fingerprint = sweep::check_merge_inputs(a.dirs);
   std::vector<sweep::SweepRow> rows;
   for (const auto& d : a.dirs) {
     auto part = sweep::read_results(d);
@@ -307,6 +326,7 @@ void run_merge(const MergeArgs& a) {
   }
   const std::size_t read = rows.size();
   rows = sweep::merge_rows(std::move(rows));
+  sweep::write_input_fingerprint(a.out, fingerprint);
   sweep::write_results(a.out, rows);
   spdlog::info("sweep merge: {} rows ({} duplicates dropped) -> {}", rows.size(), read - rows.size(), a.out);
   warn_rows_without_extra(rows, metric, "sweep merge");

@@ -9,6 +9,7 @@
 #include "scoretrack/eval/tracking_results.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/directory_lock.hpp"
+#include "scoretrack/sweep/input_fingerprint.hpp"
 #include "scoretrack/sweep/per_class_selection.hpp"
 #include "scoretrack/sweep/results_files.hpp"
 #include "scoretrack/sweep/sweep_inputs.hpp"
@@ -230,7 +231,7 @@ TEST(SweepCommand, ShardsMergeIntoTheFullSweep) {
   EXPECT_EQ(read_results(s1).size(), 3u);
   const auto r = run_cli("sweep merge " + s0.string() + " " + s1.string() + " --out " + merged.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* f : {kResultsJsonl, kResultsCsv, kBestConfig}) {
+  for (const char* f : {kResultsJsonl, kResultsCsv, kBestConfig, kInputsFile}) {
     EXPECT_EQ(read_bytes(full / f), read_bytes(merged / f)) << f;
   }
 }
@@ -556,6 +557,107 @@ TEST(SweepMerge, OptionsOfSweepItselfAreRefusedNotIgnored) {
                                                                                     << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "m")) << args;
   }
+}
+
+namespace fingerprint {
+
+// The simulated detections with every score halved: same samples and configs, other metrics.
+std::filesystem::path halved_detections(const std::filesystem::path& dir) {
+  auto det = nlohmann::json::parse(read_bytes(simulated_data() / "detections.json"));
+  for (auto& [sample, boxes] : det["results"].items())
+    for (auto& b : boxes) b["detection_score"] = b["detection_score"].get<double>() * 0.5;
+  io::write_file_atomically(dir / "half.json", det.dump());
+  return dir / "half.json";
+}
+
+std::string flags_with(const std::filesystem::path& detections) {
+  return "--detections " + detections.string() + " --dataroot " + simulated_data().string() +
+         " --split val --config cbmot-score --grid decay=0.1,0.2 --jobs 1";
+}
+
+}  // namespace fingerprint
+
+TEST(SweepInputs, AResumeWithOtherDetectionsIsRefusedNamingWhatDiffers) {
+  const auto dir = fresh_dir("fp_detections");
+  const auto out = dir / "sw";
+  ASSERT_EQ(run_cli("sweep " + fingerprint::flags_with(simulated_data() / "detections.json") + " --out " +
+                    out.string())
+                .exit_code,
+            0);
+  ASSERT_TRUE(std::filesystem::exists(out / kInputsFile));
+  const auto before = read_bytes(out / kResultsJsonl);
+  const auto r = run_cli("sweep " + fingerprint::flags_with(fingerprint::halved_detections(dir)) + " --out " +
+                         out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("holds rows of other inputs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("detections.hash"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("already done"), std::string::npos) << r.output;
+  EXPECT_EQ(read_bytes(out / kResultsJsonl), before);
+}
+
+TEST(SweepInputs, AResumeWithAnotherEvalConfigIsRefused) {
+  const auto dir = fresh_dir("fp_eval");
+  const auto out = dir / "sw";
+  const auto flags = fingerprint::flags_with(simulated_data() / "detections.json");
+  ASSERT_EQ(run_cli("sweep " + flags + " --out " + out.string()).exit_code, 0);
+  auto cfg = eval::default_eval_config().source;
+  cfg["dist_th_tp"] = 0.5;
+  io::write_file_atomically(dir / "ev.json", cfg.dump());
+  auto r =
+      run_cli("sweep " + flags + " --eval-config " + (dir / "ev.json").string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("eval_config differ"), std::string::npos) << r.output;
+  // The same config as a file of its own (another name, another layout) is the same input.
+  io::write_file_atomically(dir / "same.json", eval::default_eval_config().source.dump(4));
+  r = run_cli("sweep " + flags + " --eval-config " + (dir / "same.json").string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 already done, 0 to run"), std::string::npos) << r.output;
+}
+
+TEST(SweepInputs, AFolderWithRowsButNoFingerprintIsRefusedSayingHowToProceed) {
+  const auto dir = fresh_dir("fp_old");
+  const auto out = dir / "sw";
+  const auto flags = fingerprint::flags_with(simulated_data() / "detections.json");
+  ASSERT_EQ(run_cli("sweep " + flags + " --out " + out.string()).exit_code, 0);
+  std::filesystem::remove(out / kInputsFile);  // as an older scoretrack left it
+  const auto r = run_cli("sweep " + flags + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("has rows but no inputs.json"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("use a new --out"), std::string::npos) << r.output;
+}
+
+TEST(SweepInputs, MergingFoldersOfOtherDetectionsIsRefusedNotDeduplicated) {
+  const auto dir = fresh_dir("fp_merge");
+  const auto a = dir / "a", b = dir / "b", m = dir / "m";
+  ASSERT_EQ(run_cli("sweep " + fingerprint::flags_with(simulated_data() / "detections.json") + " --out " +
+                    a.string())
+                .exit_code,
+            0);
+  ASSERT_EQ(run_cli("sweep " + fingerprint::flags_with(fingerprint::halved_detections(dir)) + " --out " +
+                    b.string())
+                .exit_code,
+            0);
+  auto r = run_cli("sweep merge " + a.string() + " " + b.string() + " --out " + m.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(b.string() + " holds rows of other inputs than " + a.string()), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("duplicates"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(m));
+  std::filesystem::remove(b / kInputsFile);
+  r = run_cli("sweep merge " + a.string() + " " + b.string() + " --out " + m.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(b.string() + ": no inputs.json"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(m));
+}
+
+TEST(SweepInputs, FingerprintDifferencesNameTheEntriesOfAFile) {
+  const nlohmann::ordered_json a = {{"detections", {{"path", "/d.json"}, {"size", 1}, {"hash", "x"}}},
+                                    {"split", "val"}};
+  auto b = a;
+  b["detections"]["size"] = 2;
+  b["split"] = "mini_val";
+  EXPECT_EQ(fingerprint_differences(a, a), "");
+  EXPECT_EQ(fingerprint_differences(a, b), "detections.size, split");
 }
 
 }  // namespace
