@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "cache_flags.hpp"
@@ -12,6 +13,7 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/staging_directory.hpp"
 #include "scoretrack/tune/tune.hpp"
 #include "scoretrack/tune/tune_report.hpp"
 
@@ -49,22 +51,32 @@ void run_tune_command(TuneArgs& a) {
   io::check_output_file(o.out, "--out");
   (void)tracking::load_config(o.base);
   std::filesystem::path plot_script;
+  std::optional<io::StagingDirectory> report;
+  const std::string report_what = "tune --report " + o.report_dir.string();
   if (!o.report_dir.empty()) {
     io::check_output_directory(o.report_dir, "--report");
+    tune::check_report_and_out(o.report_dir, o.out);
     plot_script = find_script("plot_detector_stats.py");
     require_matplotlib("tune --report");
+    // The report is drawn in a staging folder before OUT is written: a failing plot leaves neither a
+    // half report under its name nor a replaced OUT.
+    o.before_output = [&](const tune::TuneOutcome& outcome) {
+      report.emplace(o.report_dir);
+      tune::write_tune_report(outcome, o, report->path());
+      run_python_script(plot_script,
+                        {(report->path() / "detector_stats.json").string(), report->path().string()},
+                        report_what);
+    };
   }
   const auto outcome = tune::run_tune(o);
+  if (report) report->publish();
   spdlog::info(
       "tune: {} {:.4f} -> {:.4f} on the tuning data ({} configs, {} read back from an earlier run, {:.1f} "
       "min{}) -> {}",
       a.metric, outcome.before.overall, outcome.after.overall, outcome.evaluations,
       outcome.evaluations_resumed, outcome.search_seconds / 60.0,
       outcome.budget_spent ? ", budget spent" : "", o.out.string());
-  if (!o.report_dir.empty()) {
-    tune::write_tune_report(outcome, o, o.report_dir);
-    run_python_script(plot_script, {(o.report_dir / "detector_stats.json").string(), o.report_dir.string()},
-                      "tune --report");
+  if (report) {
     spdlog::info("tune: report in {} (detector_stats.json, tune_report.md, *.png)", o.report_dir.string());
   }
 }

@@ -3,8 +3,10 @@
 #include <spdlog/spdlog.h>
 
 #include <fmt/format.h>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -12,6 +14,7 @@
 #include <thread>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/eval/hota.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/tune/stats_prior.hpp"
@@ -20,6 +23,10 @@ namespace scoretrack::tune {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+std::string errno_text() {
+  return std::strerror(errno);
+}
 
 std::string metric_name(TuneMetric m) {
   return m == TuneMetric::amota ? "amota" : "hota";
@@ -66,32 +73,54 @@ std::string fingerprint(const TuneOptions& o) {
                      o.inputs.split, fmt::join(o.inputs.scenes, ","), o.base, metric_name(o.metric));
 }
 
-// The evaluations of this tune and of the runs it resumes, keyed by the config's JSON text.
+// The evaluations of this tune and of the runs it resumes, keyed by the config's JSON text. Read when
+// constructed (before any data is loaded, so that a bad state file fails first), written from open().
 class EvaluationLog {
  public:
-  EvaluationLog(const std::filesystem::path& path, const std::string& fingerprint) : path_(path) {
-    std::ifstream in(path);
-    std::string line;
-    bool ours = false, foreign = false;
-    while (std::getline(in, line)) {
+  EvaluationLog(const std::filesystem::path& path, const std::string& fingerprint)
+      : path_(path), fingerprint_(fingerprint) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path.string(), "", concat("cannot read the tune's state file: ", errno_text()));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    bool foreign = false;
+    std::size_t n = 0;
+    for (std::size_t start = 0; start < text.size() && !foreign;) {
+      const auto end = text.find('\n', start);
+      const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+      start = end == std::string::npos ? text.size() : end + 1;
+      ++n;
+      // Only the last line, without its newline, can be cut off by an interruption; any other bad line is
+      // damage, and resuming from the lines before it would silently redo (or skip) the rest.
+      const bool cut_off = end == std::string::npos;
+      const auto bad = [&](const std::string& why) {
+        throw InputError(path.string(), "line " + std::to_string(n),
+                         why + " (delete the state file to start the tune afresh)");
+      };
       nlohmann::json j;
       try {
         j = nlohmann::json::parse(line);
       } catch (const nlohmann::json::exception&) {
-        break;  // a line cut off by an interruption ends the log
+        if (cut_off) break;
+        bad("not a state record: malformed JSON");
       }
-      if (j.contains("fingerprint")) {
-        ours = j["fingerprint"] == fingerprint;
-        foreign = !ours;
-        if (foreign) break;
+      if (n == 1) {
+        if (!j.is_object() || !j.contains("fingerprint"))
+          bad("the first line is not the state's fingerprint");
+        foreign = j["fingerprint"] != fingerprint;
         continue;
       }
-      if (!ours) break;
       try {
-        cache_[j.at("config").get<std::string>()] = score_from_json(j.at("score"));
-        seconds_ += j.at("seconds").get<double>();
+        const auto score = score_from_json(j.at("score"));
+        const auto seconds = j.at("seconds").get<double>();
+        cache_[j.at("config").get<std::string>()] = score;
+        seconds_ += seconds;
       } catch (const nlohmann::json::exception&) {
-        break;
+        if (cut_off) break;
+        bad("not a state record: expected \"config\", \"score\" and \"seconds\"");
       }
     }
     if (foreign) {
@@ -102,15 +131,17 @@ class EvaluationLog {
       spdlog::info("tune: resuming from {}: {} evaluations, {:.1f} min of search done", path.string(),
                    cache_.size(), seconds_ / 60.0);
     }
-    // Rewritten with what was kept, then appended to.
-    out_.open(path, std::ios::trunc);
-    if (!out_) throw Error(path.string() + ": cannot write the tune's state file");
-    out_ << nlohmann::json{{"fingerprint", fingerprint}}.dump() << "\n";
+    resumed_ = cache_.size();
+  }
+  // Rewrites the file with what was kept, then appends to it.
+  void open() {
+    out_.open(path_, std::ios::trunc);
+    if (!out_) throw Error(concat(path_.string(), ": cannot write the tune's state file: ", errno_text()));
+    out_ << nlohmann::json{{"fingerprint", fingerprint_}}.dump() << "\n";
     for (const auto& [config, score] : cache_)
       out_ << nlohmann::json{{"config", config}, {"score", score_json(score)}, {"seconds", 0.0}}.dump()
            << "\n";
     out_.flush();
-    resumed_ = cache_.size();
   }
   const Score* find(const std::string& key) const {
     const auto it = cache_.find(key);
@@ -131,6 +162,7 @@ class EvaluationLog {
 
  private:
   std::filesystem::path path_;
+  std::string fingerprint_;
   std::map<std::string, Score> cache_;
   double seconds_ = 0.0;
   std::size_t resumed_ = 0;
@@ -152,6 +184,9 @@ TuneOutcome run_tune(const TuneOptions& o) {
                       " must be a Kalman tracker config without per_class entries or a fusion stage "
                       "(e.g. the preset scoretrack)");
   }
+  // The state file is checked (a folder, a damaged line) before anything is loaded.
+  io::check_output_file(state_file(o.out), "--out's state file");
+  EvaluationLog log(state_file(o.out), fingerprint(o));
   // The budget counts from here: loading and measuring are part of the minutes the user gave.
   const auto start = Clock::now();
   spdlog::info("tune: loading the ground truth and the detections");
@@ -164,7 +199,7 @@ TuneOutcome run_tune(const TuneOptions& o) {
   spdlog::info("tune: stage 1/3, measuring the detector on {} samples", inputs.gt.num_samples());
   out.stats = measure_detector(inputs.detections, inputs.gt);
 
-  EvaluationLog log(state_file(o.out), fingerprint(o));
+  log.open();
   const double budget = o.minutes * 60.0;
   double last_batch_seconds = 0.0;  // a batch is started only if one like the last still fits the budget
   bool scoring_start = false;       // the base and the prior are scored whatever the budget
@@ -245,6 +280,9 @@ TuneOutcome run_tune(const TuneOptions& o) {
   out.budget_spent = found.budget_spent;
   out.search_seconds = elapsed();
 
+  // A failing report leaves OUT as it was and the state file for a resume.
+  if (o.before_output) o.before_output(out);
+  throw_if_interrupted();  // a signal during the report: OUT is not written either
   io::write_file_atomically(o.out, tuned_config_json(out, o).dump(2) + "\n");
   log.remove();
   return out;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <cmath>
 
+#include "scoretrack/core/error.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 
 namespace scoretrack::tune {
@@ -25,6 +26,24 @@ std::string before_after_table(const TuneOutcome& r, const TuneOptions& o) {
                        cell(r.prior.classes[c]), cell(r.after.classes[c]));
   }
   return out;
+}
+
+void check_report_and_out(const std::filesystem::path& report_dir, const std::filesystem::path& out) {
+  std::error_code ec;
+  const auto report = std::filesystem::weakly_canonical(std::filesystem::absolute(report_dir), ec);
+  const auto file = std::filesystem::weakly_canonical(std::filesystem::absolute(out), ec);
+  const auto fail = [&](const std::string& why) {
+    throw ConfigError(concat("tune: --out ", out.string(), " and --report ", report_dir.string(), ": ", why));
+  };
+  for (auto p = report; !p.empty(); p = p.parent_path()) {
+    if (p == file) fail("--out would be the report folder or contain it");
+    if (p == p.parent_path()) break;
+  }
+  if (file.parent_path() == report) {
+    for (const char* name : kTuneReportFiles)
+      if (file.filename() == name)
+        fail(concat("--out is the report's ", name, ": one would replace the other"));
+  }
 }
 
 void write_tune_report(const TuneOutcome& r, const TuneOptions& o, const std::filesystem::path& dir) {

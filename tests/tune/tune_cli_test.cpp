@@ -145,4 +145,87 @@ TEST_F(TuneCli, BadParametersAreRefusedBeforeAnyWork) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A folder of the scripts whose plot_detector_stats.py fails (standing in for a full disk).
+fs::path failing_scripts(const fs::path& dir) {
+  const auto scripts = dir / "scripts";
+  fs::create_directories(scripts);
+  for (const auto& e : fs::directory_iterator(fs::path(SCORETRACK_SOURCE_DIR) / "scripts"))
+    if (e.path().extension() == ".py") fs::copy_file(e.path(), scripts / e.path().filename());
+  std::ofstream(scripts / "plot_detector_stats.py", std::ios::trunc)
+      << "import sys\nprint('boom', file=sys.stderr)\nsys.exit(1)\n";
+  return scripts;
+}
+
+bool has_staging_folder(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().starts_with(".scoretrack-staging-")) return true;
+  return false;
+}
+
+TEST_F(TuneCli, AFailingReportLeavesNeitherAHalfReportNorAReplacedOutAndTheRerunResumes) {
+  const auto out = tmp_.path() / "f.json", report = tmp_.path() / "frep";
+  const fs::path state = out.string() + ".tune-state.jsonl";
+  std::ofstream(out) << "{\"old\":1}\n";
+  const std::string scripts = "SCORETRACK_SCRIPTS_DIR=" + failing_scripts(tmp_.path()).string() + " ";
+  auto r = run_shell("cd '" + tmp_.path().string() + "' && " + scripts + SCORETRACK_BINARY + " " +
+                     tune_args(out) + " --report " + report.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const auto last = r.output.substr(r.output.rfind('\n', r.output.size() - 2) + 1);
+  EXPECT_NE(last.find("tune --report " + report.string() + ": plot_detector_stats.py failed: boom"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(slurp(out), "{\"old\":1}\n");
+  EXPECT_FALSE(fs::exists(report));
+  EXPECT_FALSE(has_staging_folder(tmp_.path()));
+  ASSERT_TRUE(fs::exists(state)) << "the evaluations of the failed run are kept for the rerun";
+
+  // A damaged line in the middle of the state file is an error naming it, before anything is loaded.
+  const auto kept = slurp(state);
+  const auto second = kept.find('\n') + 1;
+  std::ofstream(state, std::ios::trunc) << kept.substr(0, second) << "garbage\n" << kept.substr(second);
+  r = run(tune_args(out));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find(state.string() + ": line 2: not a state record"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("loading"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(out), "{\"old\":1}\n");
+
+  std::ofstream(state, std::ios::trunc) << kept;
+  r = run(tune_args(out) + " --report " + report.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("tune: resuming from"), std::string::npos) << r.output;
+  EXPECT_TRUE(nlohmann::json::parse(slurp(out)).contains("tuned"));
+  EXPECT_TRUE(fs::exists(report / "tune_report.md"));
+  EXPECT_TRUE(fs::exists(report / "precision_vs_score.png"));
+  EXPECT_FALSE(has_staging_folder(tmp_.path()));
+}
+
+TEST_F(TuneCli, AnOutThatTheReportWouldReplaceIsRefusedBeforeAnyWork) {
+  const auto report = tmp_.path() / "rr";
+  fs::create_directories(report);
+  for (const auto& [out, rep] :
+       std::vector<std::pair<fs::path, fs::path>>{{report / "tune_report.json", report},
+                                                  {report / "errors_vs_range.png", report},
+                                                  {tmp_.path() / "same", tmp_.path() / "same"},
+                                                  {tmp_.path() / "t", tmp_.path() / "t" / "rep"}}) {
+    const auto r = run(tune_args(out) + " --report " + rep.string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("tune: --out " + out.string() + " and --report " + rep.string()),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find("loading"), std::string::npos) << r.output;
+  }
+  EXPECT_TRUE(fs::is_empty(report));
+  EXPECT_FALSE(fs::exists(tmp_.path() / "t"));
+  EXPECT_FALSE(fs::exists(tmp_.path() / "same"));
+}
+
+TEST_F(TuneCli, AStateFileThatCannotBeWrittenIsRefusedBeforeLoadingWithTheReason) {
+  const auto out = tmp_.path() / "c.json";
+  fs::create_directories(out.string() + ".tune-state.jsonl");
+  const auto r = run(tune_args(out));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("c.json.tune-state.jsonl: is a directory"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("loading"), std::string::npos) << r.output;
+}
+
 }  // namespace

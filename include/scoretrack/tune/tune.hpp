@@ -7,6 +7,7 @@
 // Every evaluation is appended to a state file beside the output, so an interrupted tune resumes: the
 // search is deterministic, and the evaluations it repeats are read back instead of run.
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "scoretrack/sweep/sweep_inputs.hpp"
@@ -18,6 +19,8 @@ namespace scoretrack::tune {
 
 enum class TuneMetric { amota, hota };
 
+struct TuneOutcome;
+
 struct TuneOptions {
   sweep::SweepInputRequest inputs;
   std::string base = "scoretrack";  // a Kalman tracker preset or config file
@@ -28,6 +31,9 @@ struct TuneOptions {
   std::size_t max_rounds = 12;
   std::filesystem::path out;         // TUNED.json
   std::filesystem::path report_dir;  // optional: detector_stats.json, tune_report.{json,md}
+  // Called with the outcome before OUT is written and the state file removed (the report is drawn
+  // here): when it throws, OUT keeps its old content and a rerun resumes from the state file.
+  std::function<void(const TuneOutcome&)> before_output = nullptr;
 };
 
 struct TuneOutcome {
