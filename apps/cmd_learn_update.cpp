@@ -24,6 +24,11 @@ struct LearnArgs {
 };
 
 void run_learn_update(const LearnArgs& a) {
+  // Every parameter and the output are checked before the pairs are read and the training runs.
+  if (a.method != "network" && a.method != "isotonic")
+    throw ConfigError("--method: expected network or isotonic, got \"" + excerpt(a.method) + "\"");
+  if (a.method == "isotonic") tracking::check_isotonic_bins(a.bins);
+  io::check_output_file(a.out, "--out");
   const auto t0 = std::chrono::steady_clock::now();
   const auto pairs = tracking::read_training_pairs(a.pairs);
   std::size_t positive = 0;
@@ -39,10 +44,8 @@ void run_learn_update(const LearnArgs& a) {
       if (epoch % 100 == 0 || epoch + 1 == a.epochs) spdlog::info("epoch {}: loss {:.6f}", epoch, loss);
     };
     model.emplace(tracking::fit_network(pairs, o));
-  } else if (a.method == "isotonic") {
-    model.emplace(tracking::fit_isotonic_table(pairs, a.bins));
   } else {
-    throw ConfigError("--method: expected network or isotonic, got \"" + excerpt(a.method) + "\"");
+    model.emplace(tracking::fit_isotonic_table(pairs, a.bins));
   }
   const auto fit = tracking::evaluate_pairs(*model, pairs);
   io::write_file_atomically(a.out, model->to_json().dump() + "\n");
@@ -65,12 +68,17 @@ void add_learn_update_command(CLI::App& app) {
                   "network: CBMOT's 2-4x100-1 network and training; isotonic: a monotone 2-D table")
       ->capture_default_str();
   cmd->add_option("--epochs", args->epochs, "Training epochs (full batches) of the network")
+      ->check(integer_in<int>(1))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the initialisation, batches and dropout")
+      ->check(integer_in<std::uint64_t>(0))
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "Threads (1 to 4; the result does not depend on it)")
+      ->check(integer_in<int>(1, 4))
       ->capture_default_str();
-  cmd->add_option("--bins", args->bins, "Cells per axis of the isotonic table")->capture_default_str();
+  cmd->add_option("--bins", args->bins, "Cells per axis of the isotonic table")
+      ->check(integer_in<int>(1, 1000))
+      ->capture_default_str();
   cmd->callback([args, cmd] {
     // Each method has its own options: one given to the other method would be ignored.
     if (args->method == "network") refuse_given(cmd, {"--bins"}, "with --method network");

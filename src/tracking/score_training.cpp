@@ -10,6 +10,8 @@
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/sim/random.hpp"
 
 namespace scoretrack::tracking {
@@ -346,20 +348,37 @@ std::vector<TrainingPair> read_training_pairs(const std::string& path) {
     TrainingPair p{e[0][0].get<double>(), e[0][1].get<double>(), false};
     const double label = e[1].get<double>();
     if (label != 0.0 && label != 1.0) throw InputError(path, place, "the label must be 0 or 1");
-    if (!std::isfinite(p.track_score) || !std::isfinite(p.detection_score))
-      throw InputError(path, place, "scores must be finite");
+    // Scores are probabilities; anything else (1e39 is NaN as float32) would train every epoch on garbage.
+    for (int k = 0; k < 2; ++k) {
+      const double v = k == 0 ? p.track_score : p.detection_score;
+      if (!(v >= 0.0 && v <= 1.0))
+        throw InputError(path, place + "[0][" + std::to_string(k) + "]",
+                         std::string(k == 0 ? "the track score" : "the detection score") +
+                             " must be a number in [0, 1], got " + excerpt(e[0][k].dump()));
+    }
     p.positive = label == 1.0;
     pairs.push_back(p);
   }
   return pairs;
 }
 
+void check_isotonic_bins(int bins) {
+  if (bins < 1 || bins > 1000) throw ConfigError("learn-update: --bins must be in [1, 1000]");
+}
+
+void check_both_labels(const std::vector<TrainingPair>& pairs) {
+  if (pairs.empty()) throw ConfigError("learn-update: no training pairs");
+  const auto positive = static_cast<std::size_t>(
+      std::count_if(pairs.begin(), pairs.end(), [](const TrainingPair& p) { return p.positive; }));
+  if (positive == 0 || positive == pairs.size())
+    throw ConfigError("learn-update: the training pairs need both labels (" + std::to_string(positive) +
+                      " positive, " + std::to_string(pairs.size() - positive) + " negative)");
+}
+
 ScoreModel fit_network(const std::vector<TrainingPair>& pairs, const NetworkTrainingOptions& o) {
+  check_both_labels(pairs);
   std::vector<const TrainingPair*> tp, fp;
   for (const auto& p : pairs) (p.positive ? tp : fp).push_back(&p);
-  if (tp.empty() || fp.empty())
-    throw ConfigError("learn-update: the training pairs need both labels (" + std::to_string(tp.size()) +
-                      " positive, " + std::to_string(fp.size()) + " negative)");
   if (o.epochs < 1) throw ConfigError("learn-update: --epochs must be >= 1");
   if (o.hidden.empty() || std::any_of(o.hidden.begin(), o.hidden.end(), [](int h) { return h < 1; }))
     throw ConfigError("learn-update: hidden layer sizes must be >= 1");
@@ -432,6 +451,7 @@ ScoreModel fit_network(const std::vector<TrainingPair>& pairs, const NetworkTrai
       byte_masks[v][t] = (v >> t) & 1u ? (o.dropout <= 0.0f ? 1.0f : scale) : 0.0f;
 
   for (int epoch = 0; epoch < o.epochs; ++epoch) {
+    throw_if_interrupted();  // between epochs no worker runs: SIGINT/SIGTERM stop within one epoch
     // The batch: false positives, true positives, the confident pairs (lsuf_train.py's order).
     for (auto& i : tp_idx) i = rng.below(n_tp);
     std::size_t row = 0;
@@ -563,8 +583,9 @@ void isotonic_1d(std::vector<double>& v, const std::vector<double>& w) {
 }  // namespace
 
 ScoreModel fit_isotonic_table(const std::vector<TrainingPair>& pairs, int bins) {
-  if (bins < 1 || bins > 1000) throw ConfigError("learn-update: --bins must be in [1, 1000]");
-  if (pairs.empty()) throw ConfigError("learn-update: no training pairs");
+  check_isotonic_bins(bins);
+  // As the network: a table of one label is a constant, not a model of the pairs.
+  check_both_labels(pairs);
   const auto n = static_cast<std::size_t>(bins + 1);
   std::vector<double> pos(n * n, 0.0), weight(n * n, 0.0);
   double total_pos = 0;

@@ -291,4 +291,23 @@ TEST_F(Interrupt, SigtermDuringSweepKeepsFinishedRowsAndTheRerunResumes) {
   EXPECT_EQ(count_lines(out_ / "results.jsonl"), kConfigs);
 }
 
+TEST_F(Interrupt, SigtermDuringLearnUpdateStopsWithinAnEpochAndLeavesNothing) {
+  const std::string pairs =
+      std::string(SCORETRACK_SOURCE_DIR) + "/tests/e2e/data/cbmot_train_data_2input.json";
+  Child p({"learn-update", "--pairs", pairs, "--out", (out_ / "m.json").string(), "--threads", "1"},
+          data_ / "learn-term.log", TempMode::named);
+  // Training has started (the 1051 default epochs take far longer than this test waits).
+  ASSERT_TRUE(wait_until([&] { return p.log().find("epoch 0:") != std::string::npos || !p.running(); }));
+  ASSERT_TRUE(p.running()) << "learn-update ended before it could be interrupted:\n" << p.log();
+  const auto t0 = std::chrono::steady_clock::now();
+  p.signal(SIGTERM);
+  const int status = p.wait();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(status)) << p.log();
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << p.log();
+  EXPECT_LT(seconds, 2.0) << "stopped by the 5-s watchdog, not by the training loop:\n" << p.log();
+  EXPECT_NE(p.log().find("interrupted by SIGTERM"), std::string::npos) << p.log();
+  EXPECT_TRUE(names_in(out_).empty()) << p.log();
+}
+
 }  // namespace

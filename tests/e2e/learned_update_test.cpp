@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "../io/test_files.hpp"
@@ -142,6 +143,69 @@ TEST(LearnedUpdateCli, BadModelFilesAreOneLineErrorsNamingTheFile) {
     EXPECT_EQ(lines(r.output), 1u) << r.output;
     EXPECT_FALSE(std::filesystem::exists(out));
   }
+}
+
+// Writes `text` to DIR/NAME and returns the path.
+std::string write_pairs(const TempDir& dir, const std::string& name, const std::string& text) {
+  const auto p = dir.path() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+const char* kTwoPairs = R"({"data": [[[0.5,0.5],1.0],[[0.2,0.3],0.0]]})";
+
+TEST(LearnUpdateCli, ParametersAndTheOutputAreCheckedBeforeThePairsAreRead) {
+  TempDir tmp;
+  const auto pairs = write_pairs(tmp, "ok.json", kTwoPairs);
+  const auto out = (tmp.path() / "m.json").string();
+  for (const std::string& args :
+       {"--out " + tmp.path().string(),  // an existing folder
+        "--out " + (tmp.path() / "none" / "m.json").string(), "--out " + out + " --epochs 0",
+        "--out " + out + " --threads 0", "--out " + out + " --threads -1", "--out " + out + " --threads 5",
+        "--out " + out + " --threads 100000", "--out " + out + " --seed -1",
+        "--out " + out + " --method isotonic --bins 0", "--out " + out + " --method isotonic --bins 1001",
+        "--out " + out + " --method tree"}) {
+    const auto r = run("learn-update --pairs " + pairs + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_EQ(r.output.find("pairs, "), std::string::npos) << args << ": read the pairs first\n" << r.output;
+    EXPECT_EQ(r.output.find("epoch 0:"), std::string::npos) << args << "\n" << r.output;
+    EXPECT_EQ(lines(r.output), 1u) << args << "\n" << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(LearnUpdateCli, PairScoresOutsideZeroToOneAreRefusedNamingThePairBeforeTraining) {
+  TempDir tmp;
+  const auto big = write_pairs(tmp, "bigp.json", R"({"data": [[[0.1,0.2],0],[[1e39,0.5],1.0]]})");
+  auto r = run("learn-update --pairs " + big + " --out " + (tmp.path() / "m.json").string() + " --epochs 3");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("bigp.json: data[1][0][0]: the track score must be a number in [0, 1]"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("epoch"), std::string::npos) << r.output;
+  const auto neg = write_pairs(tmp, "neg.json", R"({"data": [[[0.1,-3],0],[[0.5,0.5],1.0]]})");
+  r = run("learn-update --pairs " + neg + " --out " + (tmp.path() / "m.json").string() +
+          " --method isotonic");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("neg.json: data[0][0][1]: the detection score must be a number in [0, 1]"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() / "m.json"));
+}
+
+TEST(LearnUpdateCli, BothMethodsRefusePairsOfOneLabel) {
+  TempDir tmp;
+  const auto one = write_pairs(tmp, "one.json", R"({"data": [[[0.5,0.5],1.0]]})");
+  for (const char* method : {"--epochs 2", "--method isotonic"}) {
+    const auto r = run("learn-update --pairs " + one + " --out " + (tmp.path() / "m.json").string() + " " +
+                       std::string(method));
+    EXPECT_EQ(r.exit_code, 2) << method << "\n" << r.output;
+    EXPECT_NE(r.output.find("the training pairs need both labels (1 positive, 0 negative)"),
+              std::string::npos)
+        << method << "\n"
+        << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() / "m.json"));
 }
 
 }  // namespace

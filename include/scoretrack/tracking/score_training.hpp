@@ -54,6 +54,11 @@ struct NetworkTrainingOptions {
   std::function<void(int epoch, double loss)> progress;
 };
 
+// ConfigError unless `bins` is in [1, 1000] (--bins of the isotonic table).
+void check_isotonic_bins(int bins);
+// ConfigError when the pairs are empty or all of one label: neither method can learn from them.
+void check_both_labels(const std::vector<TrainingPair>& pairs);
+
 ScoreModel fit_network(const std::vector<TrainingPair>& pairs, const NetworkTrainingOptions& options);
 
 // A (bins + 1) x (bins + 1) grid of knots over [0, 1]^2, each pair counted at its nearest knot; half a
