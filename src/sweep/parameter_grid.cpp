@@ -9,6 +9,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
@@ -190,8 +191,18 @@ std::vector<GridAxis> axes_from_json(const nlohmann::ordered_json& j, const std:
 std::vector<GridAxis> load_grid_file(const std::filesystem::path& name_or_path) {
   const ConfigText grid = read_config_text(name_or_path.string(), PresetKind::grid);
   nlohmann::ordered_json j;
+  // The parser keeps the last of a repeated key: a repeated axis is refused as a repeated --grid is.
+  std::unordered_set<std::string> axis_names;
+  const nlohmann::ordered_json::parser_callback_t no_repeated_axis =
+      [&](int depth, nlohmann::json::parse_event_t event, nlohmann::ordered_json& parsed) {
+        if (depth == 1 && event == nlohmann::json::parse_event_t::key &&
+            !axis_names.insert(parsed.get<std::string>()).second)
+          throw ConfigError(
+              concat(grid.source, ": ", "\"", excerpt(parsed.get<std::string>()), "\": given twice"));
+        return true;
+      };
   try {
-    j = nlohmann::ordered_json::parse(grid.text);
+    j = nlohmann::ordered_json::parse(grid.text, no_repeated_axis);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(grid.source + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range

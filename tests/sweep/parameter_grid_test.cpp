@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "../io/test_files.hpp"
 #include "scoretrack/core/error.hpp"
 
 namespace scoretrack::sweep {
@@ -199,6 +200,19 @@ TEST(GridValidation, APresetAxisIsRefusedAsTrackRefusesSetPreset) {
     }
     EXPECT_THROW(make_grid({}, {parse_axis(spec)}, 100), ConfigError) << spec;
   }
+}
+
+TEST(GridValidation, AnAxisRepeatedInAGridFileIsRefusedAsARepeatedGridIs) {
+  scoretrack::testing::TempDir dir;
+  const auto file = dir.write("g1.json", R"({"decay": [0.1, 0.2], "max_age": [3], "decay": [0.3]})");
+  try {
+    load_grid_file(file);
+    FAIL() << "a repeated axis was collapsed to its last value";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("g1.json: \"decay\": given twice"), std::string::npos) << e.what();
+  }
+  // The same name inside an axis' values is no axis of its own.
+  EXPECT_EQ(load_grid_file(dir.write("g2.json", R"({"decay": [0.1], "max_age": [3, 4]})")).size(), 2u);
 }
 
 }  // namespace
