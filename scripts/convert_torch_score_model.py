@@ -128,6 +128,10 @@ def main():
     doc = {"format": "scoretrack-score-model", "version": 1, "layers": layers_of(model)}
     if doc["layers"][0]["in"] != 2 or doc["layers"][-1]["out"] != 1:
         raise SystemExit("a score model maps 2 inputs to 1 output")
+    # scoretrack refuses any other last activation: the output is a tracklet score in [0, 1].
+    if doc["layers"][-1]["activation"] != "sigmoid":
+        raise SystemExit("the last layer must end in a sigmoid (scores are in [0, 1]), not "
+                         + doc["layers"][-1]["activation"])
     out_dir = os.path.dirname(os.path.abspath(args.out))
     fd, tmp = tempfile.mkstemp(dir=out_dir, prefix=".score-model-", suffix=".json")
     try:

@@ -117,6 +117,19 @@ float activate(const DenseLayer& l, float x) {
   return x;
 }
 
+// The constructors' errors re-worded with the file's name in place of the generic source.
+template <typename Make>
+ScoreModel with_source(const std::string& source, Make&& make) {
+  try {
+    return make();
+  } catch (const ConfigError& e) {
+    std::string what = e.what();
+    const std::string generic = "score model: ";
+    if (what.starts_with(generic)) what = what.substr(generic.size());
+    throw ConfigError(source + ": " + what);
+  }
+}
+
 }  // namespace
 
 ScoreModel::ScoreModel(std::vector<DenseLayer> layers) : layers_(std::move(layers)) {
@@ -140,6 +153,11 @@ ScoreModel::ScoreModel(std::vector<DenseLayer> layers) : layers_(std::move(layer
   if (layers_.back().out != 1)
     bad_model(source, "layers[" + std::to_string(layers_.size() - 1) + "]",
               "gives " + std::to_string(layers_.back().out) + " outputs, expected 1");
+  // The output becomes a tracklet score: only a sigmoid keeps it in [0, 1].
+  if (layers_.back().activation != Activation::sigmoid)
+    bad_model(source, "layers[" + std::to_string(layers_.size() - 1) + "].activation",
+              std::string("the last layer must be \"sigmoid\" (scores are in [0, 1]), not \"") +
+                  activation_name(layers_.back().activation) + "\"");
 }
 
 ScoreModel::ScoreModel(ScoreTable table) : table_(std::move(table)) {
@@ -149,8 +167,12 @@ ScoreModel::ScoreModel(ScoreTable table) : table_(std::move(table)) {
   const auto n = static_cast<std::size_t>(table_.bins + 1);
   if (table_.values.size() != n * n)
     bad_model(source, "table.values", "expected (bins + 1) x (bins + 1) numbers");
-  if (!std::all_of(table_.values.begin(), table_.values.end(), [](float v) { return std::isfinite(v); }))
-    bad_model(source, "table.values", "values must be finite");
+  // Fractions of true positives, and tracklet scores once interpolated: in [0, 1] (NaN fails too).
+  for (std::size_t k = 0; k < table_.values.size(); ++k) {
+    if (!(table_.values[k] >= 0.0f && table_.values[k] <= 1.0f))
+      bad_model(source, "table.values[" + std::to_string(k / n) + "][" + std::to_string(k % n) + "]",
+                "must be in [0, 1]");
+  }
 }
 
 ScoreModel ScoreModel::from_json(const nlohmann::json& j, const std::string& source) {
@@ -161,6 +183,11 @@ ScoreModel ScoreModel::from_json(const nlohmann::json& j, const std::string& sou
   const auto v = j.find("version");
   if (v == j.end() || !v->is_number_integer() || v->get<long long>() != 1)
     bad_model(source, "version", "expected 1");
+  // As inside a layer: a misspelt key ("tabel") must not be dropped silently.
+  for (const auto& [key, unused] : j.items()) {
+    if (key != "format" && key != "version" && key != "layers" && key != "table")
+      bad_model(source, "top level", "unknown key \"" + excerpt(key) + "\" (format, version, layers, table)");
+  }
   if (const auto t = j.find("table"); t != j.end()) {
     if (j.contains("layers")) bad_model(source, "table", "a model has layers or a table, not both");
     if (!t->is_object()) bad_model(source, "table", "expected an object");
@@ -181,7 +208,7 @@ ScoreModel ScoreModel::from_json(const nlohmann::json& j, const std::string& sou
       for (std::size_t c = 0; c < n; ++c)
         table.values.push_back(finite_float(row[c], source, place + "[" + std::to_string(c) + "]"));
     }
-    return ScoreModel(std::move(table));
+    return with_source(source, [&] { return ScoreModel(std::move(table)); });
   }
   const auto ls = j.find("layers");
   if (ls == j.end() || !ls->is_array() || ls->empty())
@@ -189,15 +216,7 @@ ScoreModel ScoreModel::from_json(const nlohmann::json& j, const std::string& sou
   std::vector<DenseLayer> layers;
   for (std::size_t i = 0; i < ls->size(); ++i)
     layers.push_back(layer_from_json((*ls)[i], source, "layers[" + std::to_string(i) + "]"));
-  try {
-    return ScoreModel(std::move(layers));
-  } catch (const ConfigError& e) {
-    // Re-word with the file's name in place of the generic source.
-    std::string what = e.what();
-    const std::string generic = "score model: ";
-    if (what.starts_with(generic)) what = what.substr(generic.size());
-    throw ConfigError(source + ": " + what);
-  }
+  return with_source(source, [&] { return ScoreModel(std::move(layers)); });
 }
 
 ScoreModel ScoreModel::load(const std::string& path) {

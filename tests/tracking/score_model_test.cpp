@@ -117,6 +117,40 @@ TEST(ScoreModel, BadFilesAreOneLineErrorsNamingTheFileAndThePlace) {
   EXPECT_NE(load_error(j.dump()).find("layers[1]"), std::string::npos);
 }
 
+TEST(ScoreModel, AnUnknownTopLevelKeyIsRefusedNamingTheKey) {
+  auto j = small_model_json();
+  j["tabel"] = 1;  // a misspelt "table" beside the layers
+  const auto what = load_error(j.dump());
+  EXPECT_NE(what.find("top level: unknown key \"tabel\""), std::string::npos) << what;
+}
+
+TEST(ScoreModel, AModelWhoseOutputsCanLeaveZeroToOneIsRefusedAtLoad) {
+  for (const char* activation : {"identity", "relu", "tanh", "leaky_relu"}) {
+    auto j = small_model_json();
+    j["layers"][3]["activation"] = activation;
+    if (std::string(activation) != "leaky_relu") j["layers"][3].erase("negative_slope");
+    const auto what = load_error(j.dump());
+    EXPECT_NE(what.find("layers[3].activation: the last layer must be \"sigmoid\""), std::string::npos)
+        << activation << ": " << what;
+  }
+  const auto table = [](double v) {
+    nlohmann::json values = nlohmann::json::array();
+    for (int r = 0; r < 3; ++r) values.push_back({0.5, 0.5, 0.5});
+    values[1][2] = v;
+    return nlohmann::json{
+        {"format", "scoretrack-score-model"}, {"version", 1}, {"table", {{"bins", 2}, {"values", values}}}}
+        .dump();
+  };
+  EXPECT_EQ(load_error(table(1.0)), "no error");
+  EXPECT_EQ(load_error(table(0.0)), "no error");
+  for (double v : {5.0, -0.01, 1.0001}) {
+    const auto what = load_error(table(v));
+    EXPECT_NE(what.find("table.values[1][2]: must be in [0, 1]"), std::string::npos) << v << ": " << what;
+  }
+  // What learn-update writes and the shipped model still load.
+  EXPECT_NO_THROW(ScoreModel::load(kSmallModel));
+}
+
 TrackerConfig learned_config(double decay) {
   TrackerConfig c = *preset("cbmot-score");
   set_parameter(c, "score_update", "learned");
