@@ -17,6 +17,7 @@
 #include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/eval/hota.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/sweep/input_fingerprint.hpp"
 #include "scoretrack/tune/stats_prior.hpp"
 
 namespace scoretrack::tune {
@@ -63,14 +64,10 @@ Score score_from_json(const nlohmann::json& j) {
   return s;
 }
 
-// What the state file belongs to: a state written for other inputs or settings is not reused.
+// What the state file belongs to: a state written for other inputs or settings is not reused. The inputs
+// are fingerprinted as a sweep folder's are (the detections' content hash included).
 std::string fingerprint(const TuneOptions& o) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(o.inputs.detections, ec);
-  const auto mtime = std::filesystem::last_write_time(o.inputs.detections, ec).time_since_epoch().count();
-  return fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}", std::filesystem::absolute(o.inputs.detections).string(),
-                     size, mtime, std::filesystem::absolute(o.inputs.dataroot).string(), o.inputs.version,
-                     o.inputs.split, fmt::join(o.inputs.scenes, ","), o.base, metric_name(o.metric));
+  return fmt::format("{}|{}|{}", sweep::input_fingerprint(o.inputs).dump(), o.base, metric_name(o.metric));
 }
 
 // The evaluations of this tune and of the runs it resumes, keyed by the config's JSON text. Read when

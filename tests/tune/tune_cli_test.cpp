@@ -228,4 +228,29 @@ TEST_F(TuneCli, AStateFileThatCannotBeWrittenIsRefusedBeforeLoadingWithTheReason
   EXPECT_EQ(r.output.find("loading"), std::string::npos) << r.output;
 }
 
+TEST_F(TuneCli, AStateFileOfDetectionsRewrittenInPlaceIsNotResumed) {
+  // A copy of the detections, then the same bytes but one digit, with size and mtime restored.
+  const auto det = tmp_.path() / "det.json";
+  fs::copy_file(data() + "/detections.json", det);
+  const auto out = tmp_.path() / "d.json";
+  const std::string args = "tune --detections " + det.string() + " --dataroot " + data() +
+                           " --split val --minutes 60 --max-rounds 1 --threads 2 --out " + out.string();
+  const std::string scripts = "SCORETRACK_SCRIPTS_DIR=" + failing_scripts(tmp_.path()).string() + " ";
+  auto r = run_shell("cd '" + tmp_.path().string() + "' && " + scripts + SCORETRACK_BINARY + " " + args +
+                     " --report " + (tmp_.path() / "rep").string());
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  ASSERT_TRUE(fs::exists(out.string() + ".tune-state.jsonl"));
+  const auto mtime = fs::last_write_time(det);
+  auto text = slurp(det);
+  const auto at = text.find("\"detection_score\": 0.") + 21;  // the first digit after the point
+  text[at] = text[at] == '1' ? '2' : '1';
+  std::ofstream(det, std::ios::binary | std::ios::trunc) << text;
+  fs::last_write_time(det, mtime);
+  r = run(args);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("belongs to other inputs or settings; starting afresh"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("resuming from"), std::string::npos) << r.output;
+}
+
 }  // namespace
