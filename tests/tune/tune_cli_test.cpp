@@ -253,4 +253,40 @@ TEST_F(TuneCli, AStateFileOfDetectionsRewrittenInPlaceIsNotResumed) {
   EXPECT_EQ(r.output.find("resuming from"), std::string::npos) << r.output;
 }
 
+TEST_F(TuneCli, ASignalWhileTheReportIsDrawnPublishesNothing) {
+  // A plot script that takes its time, so that the signal comes while it runs.
+  const auto scripts = failing_scripts(tmp_.path());
+  std::ofstream(scripts / "plot_detector_stats.py", std::ios::trunc)
+      << "import pathlib, sys, time\npathlib.Path(sys.argv[2], 'started').touch()\ntime.sleep(3)\n";
+  const auto out = tmp_.path() / "s.json", report = tmp_.path() / "srep";
+  std::ofstream(out) << "{\"old\":1}\n";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string cmd = "cd '" + tmp_.path().string() +
+                            "' && SCORETRACK_SCRIPTS_DIR=" + scripts.string() + " exec " + SCORETRACK_BINARY +
+                            " -q " + tune_args(out) + " --report " + report.string() + " 2>/dev/null";
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // The script touches "started" in the staging folder it was given.
+  const auto started = [&] {
+    for (const auto& e : fs::directory_iterator(tmp_.path()))
+      if (e.path().filename().string().starts_with(".scoretrack-staging-") &&
+          fs::exists(e.path() / "started"))
+        return true;
+    return false;
+  };
+  for (int i = 0; i < 6000 && !started(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(started()) << "the plot script never ran";
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  EXPECT_EQ(slurp(out), "{\"old\":1}\n");
+  EXPECT_FALSE(fs::exists(report));
+  EXPECT_FALSE(has_staging_folder(tmp_.path()));
+}
+
 }  // namespace
