@@ -7,11 +7,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
+#include <mutex>
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/interrupt.hpp"
 
 extern char** environ;
 
@@ -20,7 +26,45 @@ namespace {
 
 constexpr const char* kInstall = "apt-get install python3-matplotlib";
 
+// Process groups of the scripts running now, for the signal thread's forced exit (kill_running_scripts).
+std::mutex running_mutex;
+std::vector<pid_t> running_groups;
+
+struct RunningGroup {
+  explicit RunningGroup(pid_t pid) : pid(pid) {
+    const std::lock_guard lock(running_mutex);
+    running_groups.push_back(pid);
+  }
+  ~RunningGroup() {
+    const std::lock_guard lock(running_mutex);
+    std::erase(running_groups, pid);
+  }
+  RunningGroup(const RunningGroup&) = delete;
+  RunningGroup& operator=(const RunningGroup&) = delete;
+  pid_t pid;
+};
+
+bool reaped(pid_t pid, int& status) {
+  const pid_t r = ::waitpid(pid, &status, WNOHANG);
+  return r == pid || (r < 0 && errno != EINTR);
+}
+
+// SIGTERM to the script's whole group (python and whatever it started), SIGKILL if it is still there
+// after a second, then SIGKILL to stragglers of the group once the script itself has gone.
+void terminate_group(pid_t pid) {
+  ::kill(-pid, SIGTERM);
+  int status = 0;
+  bool gone = false;
+  for (int i = 0; i < 100 && !(gone = reaped(pid, status)); ++i) ::usleep(10000);
+  ::kill(-pid, SIGKILL);
+  if (!gone) ::waitpid(pid, &status, 0);
+}
+
 // Exit status of the program, -1 when it cannot be started. With `stderr_fd`, its stderr goes there.
+// The child gets a process group of its own and the default dispositions and an empty mask for the
+// signals that main() blocks (a blocked mask is inherited through exec: the script would ignore SIGTERM),
+// so that a signal to us can stop it with its children. A terminal's Ctrl-C reaches our group only; the
+// wait below passes it on. Throws Interrupted once the script is gone when a signal asked us to stop.
 int spawn(const std::vector<std::string>& argv, bool silent, int stderr_fd = -1) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
@@ -32,12 +76,33 @@ int spawn(const std::vector<std::string>& argv, bool silent, int stderr_fd = -1)
     posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
   }
   if (stderr_fd >= 0) posix_spawn_file_actions_adddup2(&actions, stderr_fd, 2);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t none;
+  sigemptyset(&none);
+  sigset_t ours;
+  sigemptyset(&ours);
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&ours, s);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setsigdefault(&attr, &ours);
+  posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
+  throw_if_interrupted();
   pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  const int rc = posix_spawnp(&pid, args[0], &actions, &attr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
   if (rc != 0) return -1;
+  const RunningGroup running(pid);
   int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
+  while (!reaped(pid, status)) {
+    if (const int s = interrupt_signal()) {
+      terminate_group(pid);
+      throw Interrupted(s);
+    }
+    ::usleep(10000);
+  }
+  throw_if_interrupted();  // the script ended on its own, but nothing of the run may be published now
   if (!WIFEXITED(status)) return -1;
   const int code = WEXITSTATUS(status);
   return code == 127 ? -1 : code;
@@ -93,13 +158,15 @@ void run_python_script(const std::filesystem::path& script, const std::vector<st
   // The script's stderr is kept: on failure its last line (the reason, e.g. the OSError of a full disk)
   // ends our one-line error instead of a traceback followed by an exit status.
   const int err = ::memfd_create("scoretrack-script-stderr", MFD_CLOEXEC);
+  const std::unique_ptr<const int, void (*)(const int*)> close_err(&err, [](const int* fd) {
+    if (*fd >= 0) ::close(*fd);
+  });
   const int rc = spawn(argv, false, err);
   std::string text;
   if (err >= 0) {
     char buf[4096];
     ::lseek(err, 0, SEEK_SET);
     for (ssize_t n; (n = ::read(err, buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(n));
-    ::close(err);
   }
   if (rc == 0) {
     if (!text.empty()) std::fputs(text.c_str(), stderr);  // its warnings, as before
@@ -111,6 +178,11 @@ void run_python_script(const std::filesystem::path& script, const std::vector<st
   const std::string last = nl == std::string::npos ? text : text.substr(nl + 1);
   throw Error(what + ": " + script.filename().string() + " failed" +
               (last.empty() ? " (exit status " + std::to_string(rc) + ")" : ": " + excerpt(last, 300)));
+}
+
+void kill_running_scripts() noexcept {
+  const std::lock_guard lock(running_mutex);
+  for (const pid_t pid : running_groups) ::kill(-pid, SIGKILL);
 }
 
 }  // namespace scoretrack::app

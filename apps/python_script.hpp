@@ -19,7 +19,14 @@ std::filesystem::path find_script(const std::string& name);
 void require_matplotlib(const std::string& what);
 
 // Runs `python script args...` (inheriting stdout and stderr); throws Error naming `what` on failure.
+// A signal to us (scoretrack::interrupt_signal) stops the script's whole process group within about a
+// second and throws Interrupted, also when the script ended on its own meanwhile: the caller publishes
+// nothing of an interrupted run.
 void run_python_script(const std::filesystem::path& script, const std::vector<std::string>& args,
                        const std::string& what);
+
+// SIGKILL to the process group of every script still running: the signal thread's forced exit, which
+// must not leave a script drawing into a staging folder after we are gone.
+void kill_running_scripts() noexcept;
 
 }  // namespace scoretrack::app

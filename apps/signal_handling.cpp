@@ -6,6 +6,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "python_script.hpp"
 #include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/io/temp_file_registry.hpp"
 
@@ -40,7 +41,8 @@ void SignalHandling::wait_for_signals() {
   grace.tv_nsec = static_cast<long>((grace_seconds_ - std::floor(grace_seconds_)) * 1e9);
   const int again = sigtimedwait(&signals_, nullptr, &grace);
   if (stopping_) return;
-  (void)again;  // a second signal or the timeout: force the exit
+  (void)again;             // a second signal or the timeout: force the exit
+  kill_running_scripts();  // first, so that no script writes into a folder removed below
   io::remove_registered_temp_files();
   _exit(128 + signal);
 }

@@ -29,11 +29,13 @@ StagingDirectory::StagingDirectory(const std::filesystem::path& destination) : d
         concat(destination.string(), ": cannot create a staging folder beside it: ", std::strerror(errno)));
   }
   path_ = templ;
+  registration_ = TempFileRegistration(path_);
 }
 
 StagingDirectory::~StagingDirectory() {
   std::error_code ec;
   std::filesystem::remove_all(path_, ec);
+  registration_.release();
 }
 
 void StagingDirectory::publish() {

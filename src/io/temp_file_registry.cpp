@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+
 #include <mutex>
 #include <unordered_set>
 
@@ -65,7 +67,14 @@ std::size_t remove_registered_temp_files() noexcept {
   auto& r = registry();
   const std::lock_guard lock(r.mutex);
   std::size_t removed = 0;
-  for (const auto& p : r.paths) removed += ::unlink(p.c_str()) == 0 ? 1 : 0;
+  for (const auto& p : r.paths) {
+    if (::unlink(p.c_str()) == 0) {
+      ++removed;
+    } else if (errno == EISDIR) {  // a staging folder and what a script drew into it
+      std::error_code ec;
+      removed += std::filesystem::remove_all(p, ec) > 0 ? 1 : 0;
+    }
+  }
   r.paths.clear();
   return removed;
 }

@@ -291,4 +291,71 @@ TEST_F(Interrupt, SigtermDuringSweepKeepsFinishedRowsAndTheRerunResumes) {
   EXPECT_EQ(count_lines(out_ / "results.jsonl"), kConfigs);
 }
 
+// A stand-in for a plotting script that records its pid and then draws for a minute, and an interpreter
+// that reports matplotlib as present and runs it with python3.
+void write_slow_script(const fs::path& scripts, const std::string& name, const fs::path& pid_file) {
+  fs::create_directories(scripts);
+  std::ofstream(scripts / name) << "import os, time\nopen(" << pid_file
+                                << ", 'w').write(str(os.getpid()))\ntime.sleep(60)\n";
+  std::ofstream(scripts / "python")
+      << "#!/bin/sh\nif [ \"$1\" = -c ]; then exit 0; fi\nexec python3 \"$@\"\n";
+  fs::permissions(scripts / "python", fs::perms::owner_all);
+  ::setenv("SCORETRACK_PYTHON", (scripts / "python").c_str(), 1);
+  ::setenv("SCORETRACK_SCRIPTS_DIR", scripts.c_str(), 1);
+}
+
+pid_t read_pid(const fs::path& pid_file) {
+  std::ifstream in(pid_file);
+  pid_t pid = 0;
+  in >> pid;
+  return pid;
+}
+
+// Sends `sig` once the slow script runs; the script must be gone and scoretrack must have exited with
+// 128 + sig within a couple of seconds (not the 5-s forced exit), leaving nothing in `out`.
+void expect_prompt_stop_of_the_script(Child& p, const fs::path& pid_file, int sig, const fs::path& out) {
+  ASSERT_TRUE(wait_until([&] { return read_pid(pid_file) > 0 || !p.running(); }));
+  ASSERT_TRUE(p.running()) << "ended before the script ran:\n" << p.log();
+  const pid_t script = read_pid(pid_file);
+  const auto start = std::chrono::steady_clock::now();
+  p.signal(sig);
+  const int status = p.wait();
+  const auto took = std::chrono::steady_clock::now() - start;
+  ::unsetenv("SCORETRACK_PYTHON");
+  ::unsetenv("SCORETRACK_SCRIPTS_DIR");
+  ASSERT_TRUE(WIFEXITED(status)) << p.log();
+  EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << p.log();
+  EXPECT_LT(took, 3s) << p.log();
+  EXPECT_NE(p.log().find("interrupted by SIG"), std::string::npos) << p.log();
+  EXPECT_TRUE(wait_until([&] { return ::kill(script, 0) != 0; }, 2000ms)) << "the script still runs";
+  EXPECT_TRUE(names_in(out).empty()) << p.log();  // no staging folder, no output under a final name
+}
+
+TEST_F(Interrupt, SigtermWhileTheCurveScriptRunsStopsItAndPublishesNothing) {
+  const auto pid_file = data_ / "curves-term.pid";
+  fs::remove(pid_file);
+  write_slow_script(data_ / "slow-curves", "render_curves.py", pid_file);
+  Child p(
+      {"eval", "--results", (data_ / "tracks.json").string(), "--dataroot", data_.string(), "--split", "val",
+       "--output-dir", (out_ / "ev").string(), "--render-curves", (out_ / "ev" / "curves").string()},
+      data_ / "curves-term.log", TempMode::named);
+  expect_prompt_stop_of_the_script(p, pid_file, SIGTERM, out_);
+}
+
+TEST_F(Interrupt, SigintWhileTheRenderScriptRunsStopsItAndRemovesTheStagingFolder) {
+  const std::string root = SCORETRACK_SOURCE_DIR;
+  const auto tracks = data_ / "sample-tracks.json";
+  const auto t = scoretrack::testing::run(
+      "track -q --detections " + root + "/data_samples/detections.json --dataroot " + root +
+      "/data_samples --split val --config cbmot-score --output " + tracks.string());
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  const auto pid_file = data_ / "render-int.pid";
+  fs::remove(pid_file);
+  write_slow_script(data_ / "slow-render", "render_scene.py", pid_file);
+  Child p({"render", "--results", tracks.string(), "--dataroot", root + "/data_samples", "--scene",
+           "scene-0003", "--out", (out_ / "pictures").string()},
+          data_ / "render-int.log", TempMode::named);
+  expect_prompt_stop_of_the_script(p, pid_file, SIGINT, out_);
+}
+
 }  // namespace

@@ -4,6 +4,8 @@
 // way leaves nothing under the final names.
 #include <filesystem>
 
+#include "scoretrack/io/temp_file_registry.hpp"
+
 namespace scoretrack::io {
 
 class StagingDirectory {
@@ -25,6 +27,7 @@ class StagingDirectory {
  private:
   std::filesystem::path destination_;
   std::filesystem::path path_;
+  TempFileRegistration registration_;  // removed by the CLI's forced exit on a signal too
 };
 
 }  // namespace scoretrack::io

@@ -31,7 +31,8 @@ class TempFileRegistration {
 // The registered paths, in no particular order.
 std::vector<std::filesystem::path> registered_temp_files();
 
-// Unlinks every registered file and returns how many were removed. Safe from any thread; not from a
+// Unlinks every registered file (a registered folder with its contents: io::StagingDirectory) and
+// returns how many were removed. Safe from any thread; not from a
 // signal handler (it takes a mutex): the CLI calls it from its signal-waiting thread.
 std::size_t remove_registered_temp_files() noexcept;
 
