@@ -10,6 +10,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/threads.hpp"
 
 namespace scoretrack::app {
 
@@ -29,6 +30,11 @@ CLI::Validator integer_in(T lo, T hi = std::numeric_limits<T>::max()) {
         return {};
       },
       open ? "INT>=" + std::to_string(lo) : "INT in " + std::to_string(lo) + ".." + std::to_string(hi));
+}
+
+// --threads / --jobs: 0 (the hardware threads) to kMaxThreads (core/threads.hpp).
+inline CLI::Validator thread_count() {
+  return integer_in<unsigned>(0, kMaxThreads);
 }
 
 // A real-valued option from `lo` to `hi` (inclusive).

@@ -155,8 +155,8 @@ void add_eval_command(CLI::App& app) {
       cmd,
       "Ground-truth cache folder (default $SCORETRACK_CACHE_DIR, $XDG_CACHE_HOME/scoretrack or "
       "~/.cache/scoretrack; databases under 32 MB of tables are cached only here)");
-  cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
-      ->check(integer_in<unsigned>(0))
+  cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores; at most 256)")
+      ->check(thread_count())
       ->capture_default_str();
   cmd->callback([args, cmd] {
     // --scenes replaces the split: a --split given with it would be ignored.

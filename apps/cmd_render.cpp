@@ -7,6 +7,7 @@
 #include <optional>
 #include <string_view>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "python_script.hpp"
 #include "scoretrack/core/error.hpp"
@@ -144,8 +145,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--config", args->config, "Evaluation config JSON (default: tracking_nips_2019)");
   cmd->add_option("--motmetrics-compat", args->compat, "motmetrics matching rule: 1.4 or 1.1")
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores; at most 256)")
+      ->check(thread_count());
   cmd->callback([args] { run_render(*args); });
 }
 

@@ -333,8 +333,9 @@ void add_sweep_command(CLI::App& app) {
       "stand for the *_threshold parameters)");
   cmd->add_option("--grid-file", args->grid_file,
                   "Grid JSON {name: \"a:b:s\" | [values]} (before --grid axes)");
-  cmd->add_option("--jobs", args->jobs, "Configurations evaluated in parallel (0 = hardware threads)")
-      ->check(integer_in<unsigned>(0));
+  cmd->add_option("--jobs", args->jobs,
+                  "Configurations evaluated in parallel (0 = hardware threads; at most 256)")
+      ->check(thread_count());
   cmd->add_option("--mem", args->mem,
                   "Memory limit of this process, e.g. a cluster node's (6G, 6000M; plain numbers are MB as "
                   "in Slurm); default: what the machine and its cgroup have available");

@@ -229,7 +229,9 @@ void add_track_command(CLI::App& app) {
       "Also write CBMOT's training pairs of the learned update (train_data_2input.json; needs --dataroot)");
   auto* threads =
       cmd->add_option("--threads", args->threads,
-                      "Scenes tracked at once (0 = one per core); the output does not depend on it");
+                      "Scenes tracked at once (0 = one per core; at most 256, and no more than scenes); "
+                      "the output does not depend on it")
+          ->check(thread_count());
   // Fusion and the training pairs follow the frames one by one.
   threads->excludes("--fuse")->excludes("--write-training-pairs");
   args->fusion.add_to(cmd);

@@ -87,8 +87,8 @@ void add_tune_command(CLI::App& app) {
       ->check(number_in(0.01, 10080))
       ->capture_default_str();
   cmd->add_option("--metric", args->metric, "amota | hota")->capture_default_str();
-  cmd->add_option("--threads", o.threads, "Configs evaluated at once (0 = hardware threads)")
-      ->check(integer_in<unsigned>(0, 256))
+  cmd->add_option("--threads", o.threads, "Configs evaluated at once (0 = hardware threads; at most 256)")
+      ->check(thread_count())
       ->capture_default_str();
   cmd->add_option("--max-rounds", o.max_rounds, "Rounds of the coordinate search at most")
       ->check(integer_in<std::size_t>(1, 1000))

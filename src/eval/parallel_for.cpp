@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scoretrack/core/interrupt.hpp"
+#include "scoretrack/core/threads.hpp"
 
 namespace scoretrack::eval {
 
@@ -28,8 +29,9 @@ void parallel_for(std::size_t count, unsigned threads, const std::function<void(
   std::atomic<std::size_t> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;
+  std::atomic<bool> abandoned{false};  // a worker could not be started: the error goes out at once
   auto worker = [&] {
-    for (std::size_t i; !interrupt_signal() && (i = next.fetch_add(1)) < count;) {
+    for (std::size_t i; !abandoned && !interrupt_signal() && (i = next.fetch_add(1)) < count;) {
       try {
         task(i);
       } catch (...) {
@@ -38,11 +40,11 @@ void parallel_for(std::size_t count, unsigned threads, const std::function<void(
       }
     }
   };
-  std::vector<std::thread> pool;
+  ThreadGroup pool("the evaluation's workers", [&] { abandoned = true; });
   pool.reserve(n - 1);
-  for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
+  for (unsigned t = 1; t < n; ++t) pool.start(worker);
   worker();
-  for (auto& t : pool) t.join();
+  pool.join();
   if (error) std::rethrow_exception(error);
   throw_if_interrupted();  // the workers stopped early
 }

@@ -13,6 +13,7 @@
 #include "scoretrack/core/bounded_queue.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/threads.hpp"
 #include "scoretrack/io/submission_reader.hpp"
 
 namespace scoretrack::eval {
@@ -140,10 +141,11 @@ TrackingResults read_tracking_submission(const std::filesystem::path& path, unsi
   std::atomic<std::size_t> first_error{std::numeric_limits<std::size_t>::max()};
   std::vector<std::vector<ParsedBatch>> parsed(workers);
   std::vector<std::exception_ptr> worker_errors(workers);
-  std::vector<std::thread> pool;
+  // A failing scan (or a worker that could not be started) stops the workers before its error propagates.
+  ThreadGroup pool("reading " + source, [&] { batches.abort(); });
   pool.reserve(workers);
   for (unsigned w = 0; w < workers; ++w) {
-    pool.emplace_back([&, w] {
+    pool.start([&, w] {
       try {
         io::SampleParser parser(source, opts);
         while (auto batch = batches.pop()) {
@@ -173,16 +175,6 @@ TrackingResults read_tracking_submission(const std::filesystem::path& path, unsi
       }
     });
   }
-  struct JoinOnExit {  // a failing scan stops the workers before its error propagates
-    BoundedQueue<TextBatch>& queue;
-    std::vector<std::thread>& pool;
-    ~JoinOnExit() {
-      queue.abort();
-      for (auto& t : pool)
-        if (t.joinable()) t.join();
-    }
-  } join_on_exit{batches, pool};
-
   std::optional<io::SubmissionReader> reader;
   {
     TextBatch batch;
@@ -207,7 +199,7 @@ TrackingResults read_tracking_submission(const std::filesystem::path& path, unsi
     if (!batch.samples.empty()) push();
   }
   batches.close();
-  for (auto& t : pool) t.join();
+  pool.join();
   for (const auto& e : worker_errors)
     if (e) std::rethrow_exception(e);
 

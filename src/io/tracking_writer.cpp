@@ -2,6 +2,7 @@
 
 #include <charconv>
 
+#include "scoretrack/core/threads.hpp"
 #include "scoretrack/io/json_writer.hpp"
 
 namespace scoretrack::io {
@@ -39,7 +40,7 @@ void format_box(JsonWriter& json, std::string_view token, const TrackedBox& t) {
 TrackingWriter::TrackingWriter(const std::filesystem::path& target, std::size_t max_queued_samples)
     : file_(target),
       max_queued_(max_queued_samples == 0 ? 1 : max_queued_samples),
-      thread_([this] { run(); }) {}
+      thread_(start_thread("writing " + target.string(), [this] { run(); })) {}
 
 TrackingWriter::~TrackingWriter() {
   {

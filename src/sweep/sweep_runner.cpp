@@ -11,6 +11,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/interrupt.hpp"
+#include "scoretrack/core/threads.hpp"
 
 namespace scoretrack::sweep {
 
@@ -100,8 +101,11 @@ SweepRunResult run_configurations(const SweepData& data, const ParameterGrid& gr
     return rows;
   };
 
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < jobs && total > 0; ++t) pool.emplace_back(worker);
+  ThreadGroup pool("the sweep's jobs", [&] {
+    stop = true;
+    changed.notify_all();
+  });
+  for (unsigned t = 0; t < jobs && total > 0; ++t) pool.start(worker);
   auto last_checkpoint = std::chrono::steady_clock::now();
   std::size_t reported = static_cast<std::size_t>(-1);
   {
@@ -123,7 +127,7 @@ SweepRunResult run_configurations(const SweepData& data, const ParameterGrid& gr
       }
     }
   }
-  for (auto& t : pool) t.join();
+  pool.join();
   if (options.progress && reported != finished) options.progress(finished, total);
   if (error) {
     if (options.checkpoint) options.checkpoint(finished_rows());

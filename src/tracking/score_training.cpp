@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/threads.hpp"
 #include "scoretrack/sim/random.hpp"
 
 namespace scoretrack::tracking {
@@ -494,13 +495,13 @@ ScoreModel fit_network(const std::vector<TrainingPair>& pairs, const NetworkTrai
     if (threads == 1) {
       for (int k = 0; k < kChunks; ++k) run_chunk(k);
     } else {
-      std::vector<std::thread> pool;
+      ThreadGroup pool("the training's gradient chunks");  // each ends with its chunks
       for (int t = 0; t < threads; ++t) {
-        pool.emplace_back([&, t] {
+        pool.start([&, t] {
           for (int k = t; k < kChunks; k += threads) run_chunk(k);
         });
       }
-      for (auto& th : pool) th.join();
+      pool.join();
     }
     double loss = 0;
     for (const auto& g : grads) loss += g.loss_sum;

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "scoretrack/core/bounded_queue.hpp"
+#include "scoretrack/core/threads.hpp"
 #include "scoretrack/io/json_writer.hpp"
 #include "scoretrack/io/tracking_writer.hpp"
 
@@ -234,13 +235,21 @@ class SceneWorker {
 // Thrown into the scan when a scene failed, to stop reading.
 struct ScanStopped {};
 
+std::size_t count_scenes(const std::vector<io::Frame>& frames) {
+  std::size_t scenes = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) scenes += i == 0 || frames[i].first ? 1 : 0;
+  return scenes;
+}
+
 }  // namespace
 
 TrackRunStats track_file(const TrackerConfig& config, const std::filesystem::path& detections,
                          const std::vector<io::Frame>& frames, const std::filesystem::path& output,
                          const TrackRunOptions& options) {
-  const unsigned workers =
-      options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  // No more workers than scenes: a thread without a scene would only cost its start.
+  const unsigned workers = static_cast<unsigned>(std::min<std::size_t>(
+      options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency()),
+      count_scenes(frames)));
   if (workers > 1 && !options.on_matches && splits_into_scenes(frames))
     return track_file_by_scenes(config, detections, frames, output, options, workers);
   io::TrackingWriter writer(output);
@@ -277,10 +286,10 @@ TrackRunStats track_file_by_scenes(const TrackerConfig& config, const std::files
   SceneBoard board(writer, 2 * workers + 2, limits.max_bytes_in_flight);
   BoundedQueue<SceneJob> jobs(workers + 1);
   BoundedQueue<std::vector<char>> free_text(2 * workers + 4);  // scene buffers, reused
-  std::vector<std::thread> pool;
+  ThreadGroup pool("tracking scenes", [&] { jobs.close(); });
   pool.reserve(workers);
   for (unsigned w = 0; w < workers; ++w) {
-    pool.emplace_back([&] {
+    pool.start([&] {
       std::optional<SceneWorker> worker;
       while (auto job = jobs.pop()) {
         if (job->index > board.failed_scene()) {  // an earlier scene failed: its error wins
@@ -298,16 +307,6 @@ TrackRunStats track_file_by_scenes(const TrackerConfig& config, const std::files
       }
     });
   }
-  struct JoinOnExit {
-    BoundedQueue<SceneJob>& queue;
-    std::vector<std::thread>& pool;
-    ~JoinOnExit() {
-      queue.close();
-      for (auto& t : pool)
-        if (t.joinable()) t.join();
-    }
-  } join_on_exit{jobs, pool};
-
   SceneJob job;
   std::size_t scenes = 0;
   auto submit = [&] {
@@ -347,7 +346,7 @@ TrackRunStats track_file_by_scenes(const TrackerConfig& config, const std::files
     }
   }
   jobs.close();
-  for (auto& t : pool) t.join();
+  pool.join();
   if (const auto error = board.first_error(scan_scene, scan_error)) std::rethrow_exception(error);
 
   TrackRunStats stats = board.total();

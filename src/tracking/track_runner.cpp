@@ -15,6 +15,7 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/core/interrupt.hpp"
+#include "scoretrack/core/threads.hpp"
 
 namespace scoretrack::tracking {
 namespace {
@@ -282,7 +283,7 @@ FrameReadResult read_frames_in_order(const std::filesystem::path& detections,
   BoundedQueue<ParsedFrame> parsed_frames(32);
   BoundedQueue<std::vector<Box>> free_buffers(40);
   std::exception_ptr consumer_error;
-  std::thread consumer([&] {
+  std::thread consumer = start_thread("the tracking stage", [&] {
     try {
       while (auto f = parsed_frames.pop()) {
         consume(f->index, f->boxes, f->found);

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/threads.hpp"
 #include "scoretrack/eval/hota.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/tune/stats_prior.hpp"
@@ -191,9 +192,9 @@ TuneOutcome run_tune(const TuneOptions& o) {
         std::max(1u, threads / static_cast<unsigned>(std::min<std::size_t>(todo.size(), threads)));
     for (std::size_t first = 0; first < todo.size(); first += threads) {
       const auto t0 = Clock::now();
-      std::vector<std::thread> workers;
+      ThreadGroup workers("the tune's evaluations");  // each ends with its evaluation
       for (std::size_t k = first; k < std::min(todo.size(), first + threads); ++k) {
-        workers.emplace_back([&, i = todo[k]] {
+        workers.start([&, i = todo[k]] {
           try {
             scores[i] = score_of(sweep::evaluate_config(data, configs[i], eval_threads), o.metric);
           } catch (...) {
@@ -201,7 +202,7 @@ TuneOutcome run_tune(const TuneOptions& o) {
           }
         });
       }
-      for (auto& w : workers) w.join();
+      workers.join();
       for (const auto& e : errors) {
         if (e) std::rethrow_exception(e);
       }

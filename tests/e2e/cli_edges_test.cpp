@@ -52,7 +52,7 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"simulate --seed -3", "--seed: expected an integer >= 0, got '-3'"},
         RangeCase{"simulate --samples-per-scene 1", "--samples-per-scene: expected an integer >= 2"},
         RangeCase{"simulate --boxes-per-sample 0", "--boxes-per-sample: expected an integer >= 1"},
-        RangeCase{"sweep --jobs x", "--jobs: expected an integer >= 0, got 'x'"},
+        RangeCase{"sweep --jobs x", "--jobs: expected an integer from 0 to 256, got 'x'"},
         RangeCase{"sweep --max-configs 0", "--max-configs: expected an integer >= 1, got '0'"}),
     [](const ::testing::TestParamInfo<RangeCase>& info) {
       std::string name;
@@ -67,7 +67,8 @@ TEST(EvalCommand, ThreadsOutOfRangeAndUnknownDistanceRoundingAreRefused) {
                            (dir.path() / "out").string();
   auto r = run(base + " --threads -2");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("--threads: expected an integer >= 0, got '-2'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--threads: expected an integer from 0 to 256, got '-2'"), std::string::npos)
+      << r.output;
   r = run(base + " --distance-rounding fast");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--distance-rounding: expected openblas-avx2"), std::string::npos) << r.output;
