@@ -31,6 +31,11 @@ struct FuseArgs {
 tracking::TrackerConfig fuse_config(const FuseArgs& a) {
   tracking::TrackerConfig c;
   if (!a.config.empty()) c = tracking::load_config(a.config);  // a file, or else a preset name
+  // fuse reads nothing but the fusion stage of --config: one without it (a typo of cbmot-fusion, a
+  // tracker config) would silently run the defaults instead.
+  if (!a.config.empty() && !c.fusion)
+    throw ConfigError("fuse --config " + excerpt(a.config) +
+                      ": the config has no \"fusion\" object (leave --config out for the fusion defaults)");
   if (!c.fusion) {
     // Two finished tracking submissions: main.py's fusion defaults, the second file's own ids kept.
     c.fusion = tracking::FusionConfig{};

@@ -36,6 +36,28 @@ std::string command_argument(int argc, char** argv) {
   return "";
 }
 
+void check_version_alone(const CLI::App& app, int argc, char** argv) {
+  if (argc <= 2) return;
+  const CLI::App* command = nullptr;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--") return;
+    if (!a.starts_with("-")) {
+      if (!command)
+        for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+          if (sub->get_name() == a) command = sub;
+      continue;
+    }
+    // After a command, --version is the database folder of the commands that have one; -V and the
+    // --version of the others reach the global flag (fallthrough).
+    if (a != "-V" && a != "--version") continue;
+    if (a == "--version" && command && command->get_option_no_throw("--version")) continue;
+    const std::string other = argv[i == 1 ? 2 : 1];
+    throw ConfigError(a + " takes no command or other argument (got " + in_quotes(other) +
+                      "); run scoretrack " + a + " alone");
+  }
+}
+
 void check_command_name(const CLI::App& app, const std::string& name) {
   std::string best;
   std::size_t best_distance = 0;

@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
     return 128 + s;
   };
   try {
+    scoretrack::app::check_version_alone(app, argc, argv);
     // A mistyped command is named, with the nearest real one (CLI11 would say "A subcommand is required").
     if (const std::string command = scoretrack::app::command_argument(argc, argv); !command.empty())
       scoretrack::app::check_command_name(app, command);

@@ -86,4 +86,43 @@ TEST(ThreadStart, AThreadThatCannotBeStartedIsOneLineNamingItAndLeavesNoTemporar
   EXPECT_TRUE(names_in(dir.path()).empty()) << r.output;
 }
 
+// --- --version -----------------------------------------------------------------------------------------
+
+TEST(VersionFlag, WithACommandOrOtherArgumentsIsRefusedNotRunInstead) {
+  TempDir dir;
+  const auto out = dir.path() / "vv.json";
+  CommandResult r = run("--version " + kTrack + "--config cbmot-score --output " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "--version takes no command")) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  r = run("-V --bogus");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  // After the command, -V and a --version of a command without its own (a database folder) reach the
+  // global flag.
+  r = run(kTrack + "--config cbmot-score --output " + out.string() + " -V");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  r = run("compare a.json b.json --version");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "--version takes no command")) << r.output;
+  r = run("eval --results x.json --dataroot " + kData + " --version v1.0-nope --output-dir " +
+          (dir.path() / "ev").string());
+  EXPECT_FALSE(has(r, "--version takes no command")) << r.output;  // eval's own --version
+  r = run("--version");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(has(r, "scoretrack ")) << r.output;
+}
+
+// --- fuse --config, presets ----------------------------------------------------------------------------
+
+TEST(FuseConfig, AConfigWithoutAFusionStageIsRefusedNotIgnored) {
+  TempDir dir;
+  const CommandResult r =
+      run("fuse --tracks x.json --with " + kData + "/camera_tracks.json --dataroot " + kData +
+          " --split val --config cbmot-score --output " + (dir.path() / "fu.json").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "fuse --config cbmot-score: the config has no \"fusion\" object")) << r.output;
+  EXPECT_TRUE(names_in(dir.path()).empty());
+}
+
 }  // namespace
