@@ -8,6 +8,7 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/core/presets.hpp"
+#include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::eval {
 namespace {
@@ -175,7 +176,7 @@ EvalConfig load_eval_config(const std::filesystem::path& name_or_path) {
   const ConfigText config = read_config_text(name_or_path.string(), PresetKind::eval);
   nlohmann::ordered_json j;
   try {
-    j = nlohmann::ordered_json::parse(config.text);
+    j = io::parse_json<nlohmann::ordered_json>(config.text, config.source, io::JsonKind::config);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(config.source + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range

@@ -13,6 +13,7 @@
 #include "scoretrack/core/nan.hpp"
 #include "scoretrack/eval/eval_config.hpp"
 #include "scoretrack/eval/extra_metrics_output.hpp"
+#include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::eval {
 namespace {
@@ -63,7 +64,7 @@ nlohmann::json read_json(const std::filesystem::path& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   try {
-    return nlohmann::json::parse(python_tokens_to_null(ss.str()));
+    return io::parse_json(python_tokens_to_null(ss.str()), path.string(), io::JsonKind::input);
   } catch (const nlohmann::json::exception& e) {
     bad(path, "", std::string("malformed JSON: ") + e.what());
   }

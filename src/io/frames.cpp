@@ -9,6 +9,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/io/json_parse.hpp"
 #include "scoretrack/io/splits.hpp"
 
 namespace scoretrack::io {
@@ -35,7 +36,7 @@ std::vector<Frame> read_frames_meta(const std::filesystem::path& path) {
   if (in.peek() == std::ifstream::traits_type::eof()) throw InputError(path.string(), "", "empty file");
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(in);
+    doc = parse_json(in, path.string(), JsonKind::input);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path.string(), "byte " + std::to_string(e.byte), "malformed JSON");
   } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range

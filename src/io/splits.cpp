@@ -8,6 +8,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::io {
 namespace {
@@ -109,7 +110,7 @@ std::vector<std::string> resolve_split(std::string_view split, std::string_view 
   }
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(in);
+    doc = parse_json(in, path.string(), JsonKind::input);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path.string(), "", std::string("malformed JSON: ") + e.what());
   }

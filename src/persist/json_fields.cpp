@@ -1,12 +1,13 @@
 #include "json_fields.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::persist::detail {
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(file, "", "the file is empty");
   try {
-    return nlohmann::json::parse(text);
+    return io::parse_json(text, file, io::JsonKind::input);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(file, "byte " + std::to_string(e.byte), std::string("malformed JSON: ") + e.what());
   } catch (const nlohmann::json::exception& e) {

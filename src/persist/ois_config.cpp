@@ -8,6 +8,7 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/core/presets.hpp"
+#include "scoretrack/io/json_parse.hpp"
 #include "scoretrack/io/json_writer.hpp"
 
 namespace scoretrack::persist {
@@ -117,7 +118,7 @@ OisConfig load_ois_config(const std::filesystem::path& path) {
 OisConfig parse_ois_config(std::string_view text, const std::string& source) {
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(text);
+    doc = io::parse_json(text, source, io::JsonKind::config);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(source + ": malformed JSON at byte " + std::to_string(e.byte) + ": " + e.what());
   } catch (const nlohmann::json::exception& e) {

@@ -7,6 +7,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::sim {
 namespace {
@@ -67,7 +68,7 @@ DetectorParams apply_detector_model_file(DetectorParams p, const std::filesystem
   text << in.rdbuf();
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text.str());
+    j = io::parse_json(text.str(), src, io::JsonKind::config);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(src + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {

@@ -13,6 +13,7 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/core/presets.hpp"
+#include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::sweep {
 namespace {
@@ -191,7 +192,7 @@ std::vector<GridAxis> load_grid_file(const std::filesystem::path& name_or_path) 
   const ConfigText grid = read_config_text(name_or_path.string(), PresetKind::grid);
   nlohmann::ordered_json j;
   try {
-    j = nlohmann::ordered_json::parse(grid.text);
+    j = io::parse_json<nlohmann::ordered_json>(grid.text, grid.source, io::JsonKind::config);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(grid.source + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range

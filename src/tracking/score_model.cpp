@@ -7,6 +7,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::tracking {
 namespace {
@@ -205,7 +206,7 @@ ScoreModel ScoreModel::load(const std::string& path) {
   if (!in) throw ConfigError(path + ": cannot open score model file");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = io::parse_json(in, path, io::JsonKind::config);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(path + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {

@@ -11,6 +11,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/threads.hpp"
+#include "scoretrack/io/json_parse.hpp"
 #include "scoretrack/sim/random.hpp"
 
 namespace scoretrack::tracking {
@@ -329,7 +330,7 @@ std::vector<TrainingPair> read_training_pairs(const std::string& path) {
   if (!in) throw InputError(path, "", "cannot open the training pairs");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = io::parse_json(in, path, io::JsonKind::input);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, "", "malformed JSON" + std::string(e.id == 101 ? "" : " (a number out of range)"));
   }

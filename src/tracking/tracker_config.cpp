@@ -13,6 +13,7 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/core/presets.hpp"
+#include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::tracking {
 namespace {
@@ -54,6 +55,14 @@ double number(const nlohmann::json& j, const std::string& source, std::string_vi
 }
 
 int integer(const nlohmann::json& j, const std::string& source, std::string_view key) {
+  if (j.is_number_float()) {
+    // 40.0 and 4E1 are the integer 40 in JSON's number model (a script computing max_age as a float).
+    const double d = j.get<double>();
+    if (!(std::trunc(d) == d)) bad(source, key, "expected an integer, got " + j.dump());
+    if (d > std::numeric_limits<int>::max() || d < std::numeric_limits<int>::min())
+      bad(source, key, "integer out of range");
+    return static_cast<int>(d);
+  }
   if (!j.is_number_integer()) bad(source, key, "expected an integer");
   // get<int> would wrap a larger value silently (4294967299 -> 3).
   if (j.is_number_unsigned() ? j.get<std::uint64_t>() > std::numeric_limits<int>::max()
@@ -360,7 +369,7 @@ std::vector<TrackerConfig> split_by_class(const TrackerConfig& config) {
 TrackerConfig parse_config_text(std::string_view text, const std::string& source, TrackerConfig base) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = io::parse_json(text, source, io::JsonKind::config);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(source + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range

@@ -113,6 +113,127 @@ TEST(VersionFlag, WithACommandOrOtherArgumentsIsRefusedNotRunInstead) {
   EXPECT_TRUE(has(r, "scoretrack ")) << r.output;
 }
 
+// --- compare -------------------------------------------------------------------------------------------
+
+class CompareInputs : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir;
+    const auto tracks = dir_->path() / "tracks.json";
+    ASSERT_EQ(run(kTrack + "--config cbmot-score --output " + tracks.string()).exit_code, 0);
+    const CommandResult r = run("eval --results " + tracks.string() + " --dataroot " + kData +
+                                " --split val --output-dir " + (dir_->path() / "ev").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+
+  static std::string summary() { return read_file(dir_->path() / "ev" / "metrics_summary.json"); }
+  // The summary with the overall `metric` replaced by `token` (e.g. Python's -Infinity).
+  static fs::path with_metric(const std::string& name, const std::string& metric, const std::string& token) {
+    const std::string text = std::regex_replace(summary(), std::regex("(\n  \"" + metric + "\": )[^,\n]+"),
+                                                "$1" + token, std::regex_constants::format_first_only);
+    return dir_->write(name, text);
+  }
+  static std::string base() { return (dir_->path() / "ev").string(); }
+
+  static inline TempDir* dir_ = nullptr;
+};
+
+TEST_F(CompareInputs, ADuplicateKeyInASummaryIsBadInputNamingFileAndKey) {
+  std::string text = summary();
+  text.insert(text.rfind('}'), ", \"amota\": 0.1");
+  const auto dup = dir_->write("dupk.json", text);
+  const CommandResult r = run("compare " + dup.string() + " " + base());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_TRUE(has(r, "dupk.json: key 'amota' is given twice")) << r.output;
+}
+
+// --- duplicate keys and numbers in config files --------------------------------------------------------
+
+TEST(JsonFiles, ADuplicateKeyInAnyConfigIsRefusedNamingFileAndKey) {
+  TempDir dir;
+  const auto cfg = dir.write("c2.json", R"({"preset":"cbmot-score","decay":0.1,"decay":0.9})");
+  CommandResult r = run("track --config " + cfg.string() + " --dump-config");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "c2.json: key 'decay' is given twice")) << r.output;
+
+  const auto nested = dir.write("c3.json", R"({"preset":"cbmot-score","max_distance":{"car":1,"car":2}})");
+  r = run("track --config " + nested.string() + " --dump-config");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "c3.json: max_distance: key 'car' is given twice")) << r.output;
+
+  const auto grid = dir.write("g1.json", R"({"decay":[0.1,0.2],"decay":[0.3]})");
+  r = run("sweep --detections " + kData + "/detections.json --dataroot " + kData +
+          " --config cbmot-score --jobs 1 --grid-file " + grid.string() + " --out " +
+          (dir.path() / "sw").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "g1.json: key 'decay' is given twice")) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "sw" / "results.jsonl"));
+
+  const CommandResult preset = run("presets tracking_nips_2019");
+  ASSERT_EQ(preset.exit_code, 0);
+  std::string eval_text = preset.output.substr(preset.output.find('{'));
+  eval_text.insert(eval_text.rfind('}'), ", \"dist_th_tp\": 0.5");
+  const auto eval_cfg = dir.write("evcfg.json", eval_text);
+  r = run("eval --results x.json --dataroot " + kData + " --config " + eval_cfg.string() + " --output-dir " +
+          (dir.path() / "ev").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "evcfg.json: key 'dist_th_tp' is given twice")) << r.output;
+}
+
+TEST(JsonFiles, ADuplicateKeyInTrainingPairsOrAScoreModelIsRefused) {
+  TempDir dir;
+  const auto pairs = dir.write("dup.json", R"({"data": [[[0.5,0.5],1.0],[[0.2,0.3],0.0]], "data": []})");
+  CommandResult r = run("learn-update --pairs " + pairs.string() + " --out " +
+                        (dir.path() / "m.json").string() + " --method isotonic");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_TRUE(has(r, "dup.json: key 'data' is given twice")) << r.output;
+
+  const auto good = dir.write("ok.json", R"({"data": [[[0.5,0.5],1.0],[[0.2,0.3],0.0]]})");
+  const auto model = dir.path() / "model.json";
+  ASSERT_EQ(run("learn-update --pairs " + good.string() + " --out " + model.string() + " --method isotonic")
+                .exit_code,
+            0);
+  std::string text = read_file(model);
+  text.insert(text.find('{') + 1, "\"format\": \"x\", ");
+  const auto dup_model = dir.write("dupm.json", text);
+  r = run(kTrack + "--config cbmot-score --score-update learned --score-model " + dup_model.string() +
+          " --output " + (dir.path() / "l.json").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "dupm.json: key 'format' is given twice")) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "l.json"));
+}
+
+TEST(JsonFiles, ANumberBeyondDoubleNamesItsKey) {
+  TempDir dir;
+  const auto cfg = dir.write("c17.json", R"({"preset":"cbmot-score","decay":1e400})");
+  CommandResult r = run("track --config " + cfg.string() + " --dump-config");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "c17.json: decay: a number is out of range")) << r.output;
+  const auto pairs = dir.write("big.json", R"({"data": [[[0.5,1e400],1.0]]})");
+  r = run("learn-update --pairs " + pairs.string() + " --out " + (dir.path() / "m.json").string() +
+          " --method isotonic");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_TRUE(has(r, "big.json: data[0][0][1]: a number is out of range")) << r.output;
+}
+
+TEST(JsonFiles, IntegerParametersTakeIntegralNumbersInAnySpelling) {
+  TempDir dir;
+  for (const std::string spelling : {"4E1", "40.0", "4e+1"}) {
+    const auto cfg = dir.write("c4.json", R"({"preset":"cbmot-score","max_age":)" + spelling + "}");
+    const CommandResult r = run("track --config " + cfg.string() + " --dump-config");
+    ASSERT_EQ(r.exit_code, 0) << spelling << "\n" << r.output;
+    EXPECT_TRUE(std::regex_search(r.output, std::regex("\"max_age\": 40\\b"))) << r.output;
+  }
+  CommandResult r = run("track --config cbmot-score --set max_age=1e1 --dump-config");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("\"max_age\": 10\\b"))) << r.output;
+  const auto frac = dir.write("c5.json", R"({"preset":"cbmot-score","max_age":40.5})");
+  r = run("track --config " + frac.string() + " --dump-config");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "expected an integer, got 40.5")) << r.output;
+}
+
 // --- fuse --config, presets ----------------------------------------------------------------------------
 
 TEST(FuseConfig, AConfigWithoutAFusionStageIsRefusedNotIgnored) {
