@@ -22,8 +22,12 @@ namespace {
   throw ConfigError(file.string() + (place.empty() ? "" : ": " + place) + ": " + what);
 }
 
-// The devkit writes Python's bare NaN / Infinity tokens, which are not JSON: they become null here.
-std::string python_tokens_to_null(const std::string& text) {
+// The devkit writes Python's bare NaN / Infinity tokens, which are not JSON: NaN becomes null here and
+// the infinities strings that number() reads back as infinities (JSON numbers have no infinity).
+constexpr const char* kPlusInf = "\"\\u0001inf\"";
+constexpr const char* kMinusInf = "\"\\u0001-inf\"";
+
+std::string python_tokens_to_json(const std::string& text) {
   std::string out;
   out.reserve(text.size());
   bool in_string = false, escaped = false;
@@ -46,10 +50,10 @@ std::string python_tokens_to_null(const std::string& text) {
       out.append("null");
       i += 2;
     } else if (text.compare(i, 9, "-Infinity") == 0) {
-      out.append("null");
+      out.append(kMinusInf);
       i += 8;
     } else if (text.compare(i, 8, "Infinity") == 0) {
-      out.append("null");
+      out.append(kPlusInf);
       i += 7;
     } else {
       out.push_back(c);
@@ -64,7 +68,7 @@ nlohmann::json read_json(const std::filesystem::path& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   try {
-    return io::parse_json(python_tokens_to_null(ss.str()), path.string(), io::JsonKind::input);
+    return io::parse_json(python_tokens_to_json(ss.str()), path.string(), io::JsonKind::input);
   } catch (const nlohmann::json::exception& e) {
     bad(path, "", std::string("malformed JSON: ") + e.what());
   }
@@ -72,6 +76,10 @@ nlohmann::json read_json(const std::filesystem::path& path) {
 
 double number(const nlohmann::json& v, const std::filesystem::path& file, const std::string& place) {
   if (v.is_null()) return kNaN;
+  if (v.is_string() && v.get_ref<const std::string&>() == "\x01inf")
+    return std::numeric_limits<double>::infinity();
+  if (v.is_string() && v.get_ref<const std::string&>() == "\x01-inf")
+    return -std::numeric_limits<double>::infinity();
   if (!v.is_number()) bad(file, place, "expected a number");
   return v.get<double>();
 }
@@ -115,6 +123,8 @@ std::string fmt(double v) {
   char buf[32];
   if (std::isnan(v))
     std::snprintf(buf, sizeof buf, "nan");
+  else if (std::isinf(v))
+    std::snprintf(buf, sizeof buf, v > 0 ? "inf" : "-inf");
   else if (std::fabs(v) >= 1000 || v == std::trunc(v))
     std::snprintf(buf, sizeof buf, "%.0f", v);
   else
@@ -206,6 +216,7 @@ int metric_direction(const std::string& m) {
 
 std::vector<Tolerance> parse_tolerances(const std::string& text) {
   std::vector<Tolerance> out;
+  std::set<std::string> given;
   std::size_t start = 0;
   while (start < text.size()) {
     std::size_t comma = text.find(',', start);
@@ -220,6 +231,8 @@ std::vector<Tolerance> parse_tolerances(const std::string& text) {
     t.metric = item.substr(0, eq);
     std::string value = item.substr(eq + 1);
     if (!is_metric(t.metric)) throw ConfigError("--tolerance: unknown metric " + in_quotes(t.metric));
+    if (!given.insert(t.metric).second)  // one of the two would silently win
+      throw ConfigError("--tolerance: metric " + in_quotes(t.metric) + " is given twice");
     if (!value.empty() && value.back() == '%') {
       t.relative = true;
       value.pop_back();
@@ -251,19 +264,23 @@ std::vector<Check> check_tolerances(const SummaryFigures& fresh, const SummaryFi
     c.metric = t.metric;
     c.new_value = fi->second;
     c.baseline = bi->second;
-    c.allowed = t.relative ? std::fabs(c.baseline) * t.value / 100 : t.value;
+    // A relative slack of an infinite baseline would be infinite too and pass anything.
+    c.allowed = !t.relative ? t.value : std::isfinite(c.baseline) ? std::fabs(c.baseline) * t.value / 100 : 0;
     const int dir = metric_direction(t.metric);
     char buf[256];
     if (std::isnan(c.baseline) || std::isnan(c.new_value)) {
       // A NaN baseline would disable the check: it fails like a NaN in the new run, unless allowed.
+      // (Only NaN: an infinity is a number, compared below; -inf AMOTA is infinitely worse.)
       c.passed = allow_nan;
       std::snprintf(buf, sizeof buf, "%s: %s against baseline %s (NaN %s)", t.metric.c_str(),
                     fmt(c.new_value).c_str(), fmt(c.baseline).c_str(),
                     allow_nan ? "allowed by --allow-nan" : "fails the check; --allow-nan accepts it");
     } else {
       // dir 0 (gt): any change beyond the slack fails.
-      const double worse_by =
-          dir == 0 ? std::fabs(c.new_value - c.baseline) : (c.baseline - c.new_value) * dir;
+      // Equal values first: inf - inf is NaN, and two equal infinities are no change.
+      const double worse_by = c.new_value == c.baseline ? 0.0
+                              : dir == 0                ? std::fabs(c.new_value - c.baseline)
+                                                        : (c.baseline - c.new_value) * dir;
       c.passed = !(worse_by > c.allowed);
       std::snprintf(buf, sizeof buf, "%s: %s against baseline %s (%s by %s, tolerance %s)", t.metric.c_str(),
                     fmt(c.new_value).c_str(), fmt(c.baseline).c_str(), worse_by > 0 ? "worse" : "not worse",

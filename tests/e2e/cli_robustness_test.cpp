@@ -139,6 +139,30 @@ class CompareInputs : public ::testing::Test {
   static inline TempDir* dir_ = nullptr;
 };
 
+TEST_F(CompareInputs, AMinusInfiniteAmotaIsShownAsInfAndIsARegressionEvenWithAllowNan) {
+  const auto ninf = with_metric("ninf.json", "amota", "-Infinity");
+  for (const std::string flag : {"", " --allow-nan"}) {
+    const CommandResult r = run("compare " + ninf.string() + " " + base() + flag);
+    EXPECT_EQ(r.exit_code, 1) << flag << "\n" << r.output;
+    EXPECT_TRUE(std::regex_search(r.output, std::regex("amota +-inf "))) << r.output;
+    EXPECT_TRUE(has(r, "amota: -inf against baseline")) << r.output;
+    EXPECT_FALSE(has(r, "amota: nan")) << r.output;
+  }
+  const auto inf_ids = with_metric("inf_ids.json", "ids", "Infinity");
+  const CommandResult r =
+      run("compare " + inf_ids.string() + " " + base() + " --allow-nan --tolerance ids=10%");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const CommandResult same =
+      run("compare " + inf_ids.string() + " " + inf_ids.string() + " --tolerance ids=1");
+  EXPECT_EQ(same.exit_code, 0) << same.output;  // an unchanged infinity is no regression
+}
+
+TEST_F(CompareInputs, AMetricGivenTwiceInToleranceIsRefused) {
+  const CommandResult r = run("compare " + base() + " " + base() + " --tolerance amota=0.1,amota=0.2");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "--tolerance: metric 'amota' is given twice")) << r.output;
+}
+
 TEST_F(CompareInputs, ADuplicateKeyInASummaryIsBadInputNamingFileAndKey) {
   std::string text = summary();
   text.insert(text.rfind('}'), ", \"amota\": 0.1");
