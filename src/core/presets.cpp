@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include <spdlog/spdlog.h>
@@ -82,6 +84,18 @@ std::string preset_description(const Preset& preset) {
   return "";
 }
 
+namespace {
+
+// Whether `path` is warned about for the first time (a command may read its config more than once).
+bool first_warning(const std::string& path) {
+  static std::mutex mutex;
+  static std::set<std::string> warned;
+  const std::lock_guard lock(mutex);
+  return warned.insert(path).second;
+}
+
+}  // namespace
+
 ConfigText read_config_text(const std::string& name_or_path, PresetKind kind) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -92,9 +106,21 @@ ConfigText read_config_text(const std::string& name_or_path, PresetKind kind) {
     std::stringstream text;
     text << in.rdbuf();
     if (in.bad()) throw ConfigError(excerpt(name_or_path, 512) + ": cannot read config file");
-    if (find_preset(name_or_path, kind)) {
-      spdlog::warn("'{}' names both a file and a preset: the file {} is read", excerpt(name_or_path, 512),
-                   fs::absolute(name_or_path, ec).string());
+    if (const Preset* p = find_preset(name_or_path, kind)) {
+      // A file that cannot be a JSON config (e.g. the executable `scoretrack` in build/, the folder one
+      // runs from) must not hide the preset, least of all a default one such as tune --base scoretrack.
+      const std::string& t = text.str();
+      const auto first = t.find_first_not_of(" \t\r\n");
+      if (first == std::string::npos || t[first] != '{') {
+        if (first_warning(name_or_path))
+          spdlog::warn(
+              "'{}' names both a file and a preset: the file {} is not a JSON config, the preset is used",
+              excerpt(name_or_path, 512), fs::absolute(name_or_path, ec).string());
+        return {std::string(p->text), "preset " + std::string(p->name), true};
+      }
+      if (first_warning(name_or_path))
+        spdlog::warn("'{}' names both a file and a preset: the file {} is read", excerpt(name_or_path, 512),
+                     fs::absolute(name_or_path, ec).string());
     }
     return {text.str(), name_or_path, false};
   }

@@ -270,4 +270,16 @@ TEST(FuseConfig, AConfigWithoutAFusionStageIsRefusedNotIgnored) {
   EXPECT_TRUE(names_in(dir.path()).empty());
 }
 
+TEST(Presets, AFileNamedLikeAPresetThatIsNoJsonConfigLeavesThePresetInForce) {
+  TempDir dir;
+  fs::copy_file(SCORETRACK_BINARY, dir.path() / "scoretrack");  // running from build/
+  const CommandResult r = run_shell("cd '" + dir.path().string() + "' && " + SCORETRACK_BINARY +
+                                    " track --config scoretrack --dump-config");
+  ASSERT_EQ(r.exit_code, 0) << r.output.substr(0, 2000);
+  EXPECT_TRUE(has(r, "is not a JSON config, the preset is used")) << r.output;
+  const CommandResult preset = run("track --config scoretrack --dump-config");
+  ASSERT_EQ(preset.exit_code, 0);
+  EXPECT_EQ(r.output.substr(r.output.find('{')), preset.output.substr(preset.output.find('{')));
+}
+
 }  // namespace
