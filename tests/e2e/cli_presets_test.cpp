@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -187,6 +188,48 @@ TEST(Completion, TheBashScriptIsValidAndKnowsEveryCommandsOptions) {
                 "; COMP_WORDS=(scoretrack track --config scoretrack-f); COMP_CWORD=3; _scoretrack; echo "
                 "\"${COMPREPLY[*]}\"'");
   EXPECT_NE(preset.output.find("scoretrack-fusion"), std::string::npos) << preset.output;
+}
+
+// What `scoretrack WORDS... CUR<TAB>` offers, run in an empty folder (no file names).
+std::string completions(const fs::path& script, const fs::path& dir, const std::string& words, int cword) {
+  return run_shell("cd " + dir.string() + " && bash -c 'source " + script.string() + "; COMP_WORDS=(" +
+                   words + "); COMP_CWORD=" + std::to_string(cword) +
+                   "; _scoretrack; echo \"${COMPREPLY[*]}\"'")
+      .output;
+}
+
+TEST(Completion, OffersOnlyWhatTheCommandTakes) {
+  TempDir dir;
+  const CommandResult r = run("completion bash");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto script = dir.write("completion.bash", r.output);
+  fs::create_directories(dir.path() / "empty");
+  const auto empty = dir.path() / "empty";
+  // sweep merge refuses sweep's own options: only its own are offered.
+  std::string got = completions(script, empty, "scoretrack sweep merge --", 3);
+  EXPECT_NE(got.find("--out"), std::string::npos) << got;
+  EXPECT_EQ(got.find("--jobs"), std::string::npos) << got;
+  EXPECT_EQ(got.find("--per-class"), std::string::npos) << got;
+  got = completions(script, empty, "scoretrack sweep m", 2);
+  EXPECT_NE(got.find("merge"), std::string::npos) << got;
+  // The presets of the kind the option reads.
+  got = completions(script, empty, "scoretrack track --config \"\"", 3);
+  EXPECT_NE(got.find("cbmot-score"), std::string::npos) << got;
+  EXPECT_EQ(got.find("tracking_nips_2019"), std::string::npos) << got;
+  EXPECT_EQ(got.find("ois"), std::string::npos) << got;
+  EXPECT_EQ(got.find("sweep-example"), std::string::npos) << got;
+  got = completions(script, empty, "scoretrack eval --config \"\"", 3);
+  EXPECT_NE(got.find("tracking_nips_2019"), std::string::npos) << got;
+  EXPECT_EQ(got.find("cbmot-score"), std::string::npos) << got;
+  // Fixed values, not file names.
+  std::ofstream(empty / "a_file") << "x";
+  got = completions(script, empty, "scoretrack track --score-update \"\"", 3);
+  EXPECT_NE(got.find("learned"), std::string::npos) << got;
+  EXPECT_EQ(got.find("a_file"), std::string::npos) << got;
+  got = completions(script, empty, "scoretrack tune --metric \"\"", 3);
+  EXPECT_EQ(got, "amota hota\n") << got;
+  got = completions(script, empty, "scoretrack learn-update --method \"\"", 3);
+  EXPECT_EQ(got, "network isotonic\n") << got;
 }
 
 }  // namespace
