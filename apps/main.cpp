@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <optional>
 
 #include "command_names.hpp"
 #include "commands.hpp"
@@ -16,8 +17,15 @@
 int main(int argc, char** argv) {
   using scoretrack::build_info;
   using scoretrack::BuildInfo;
-  // Before any thread starts, so that every thread inherits the blocked signals.
-  scoretrack::app::SignalHandling signals;
+  // Before any thread starts, so that every thread inherits the blocked signals. (Even its one thread may
+  // not start on a loaded machine: a line, not std::terminate.)
+  std::optional<scoretrack::app::SignalHandling> signals;
+  try {
+    signals.emplace();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "[error] %s\n", e.what());
+    return 1;
+  }
   CLI::App app{"scoretrack: fast nuScenes-style 3D multi-object tracking and its evaluation"};
   app.require_subcommand(1);
   app.fallthrough();  // -v/-q also after the subcommand

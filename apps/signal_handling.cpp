@@ -8,6 +8,7 @@
 
 #include "python_script.hpp"
 #include "scoretrack/core/interrupt.hpp"
+#include "scoretrack/core/threads.hpp"
 #include "scoretrack/io/temp_file_registry.hpp"
 
 namespace scoretrack::app {
@@ -18,7 +19,7 @@ SignalHandling::SignalHandling(double grace_seconds) : grace_seconds_(grace_seco
   sigaddset(&signals_, SIGTERM);
   sigaddset(&signals_, SIGHUP);
   pthread_sigmask(SIG_BLOCK, &signals_, nullptr);
-  waiter_ = std::thread([this] { wait_for_signals(); });
+  waiter_ = start_thread("the signal handler", [this] { wait_for_signals(); });
 }
 
 SignalHandling::~SignalHandling() {

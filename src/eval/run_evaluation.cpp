@@ -7,6 +7,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/threads.hpp"
 #include "scoretrack/eval/metrics_output.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 
@@ -32,7 +33,12 @@ PreparedEvaluation prepare_evaluation(const GtLoadRequest& request, const EvalCo
   const auto start = clock::now();
   const auto since = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
   // The tables and the submission are independent reads: load them side by side.
-  auto results_future = std::async(std::launch::async, read_results);
+  std::future<TrackingResults> results_future;
+  try {
+    results_future = std::async(std::launch::async, read_results);
+  } catch (const std::system_error& e) {  // no thread for it: say what, not only the errno text
+    throw thread_start_error(concat("reading ", source), 0, e);
+  }
   GroundTruth gt;
   try {
     if (cache) {

@@ -86,6 +86,21 @@ TEST(ThreadStart, AThreadThatCannotBeStartedIsOneLineNamingItAndLeavesNoTemporar
   EXPECT_TRUE(names_in(dir.path()).empty()) << r.output;
 }
 
+TEST(ThreadStart, EvalWithoutThreadsToReadWithIsOneLineNamingWhatCouldNotStart) {
+  TempDir dir;
+  const auto tracks = dir.path() / "tracks.json";
+  ASSERT_EQ(run(kTrack + "--config cbmot-score --threads 1 --output " + tracks.string()).exit_code, 0);
+  const auto out = dir.path() / "ev";
+  const CommandResult r = run_shell(
+      "ulimit -s 1048576 && ulimit -v 1500000 && " + std::string(SCORETRACK_BINARY) + " eval --results " +
+      tracks.string() + " --dataroot " + kData + " --split val --threads 8 --output-dir " + out.string());
+  if (r.exit_code == 0) GTEST_SKIP() << "every thread started under the limits:\n" << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(has(r, "cannot start a thread for ")) << r.output;
+  EXPECT_FALSE(has(r, "terminate called")) << r.output;
+  EXPECT_FALSE(fs::exists(out / "metrics_summary.json")) << r.output;
+}
+
 // --- --version -----------------------------------------------------------------------------------------
 
 TEST(VersionFlag, WithACommandOrOtherArgumentsIsRefusedNotRunInstead) {
