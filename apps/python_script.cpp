@@ -66,6 +66,7 @@ void terminate_group(pid_t pid) {
 // so that a signal to us can stop it with its children. A terminal's Ctrl-C reaches our group only; the
 // wait below passes it on. Throws Interrupted once the script is gone when a signal asked us to stop.
 int spawn(const std::vector<std::string>& argv, bool silent, int stderr_fd = -1) {
+  throw_if_interrupted();  // no script is started for a run already asked to stop
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -87,7 +88,6 @@ int spawn(const std::vector<std::string>& argv, bool silent, int stderr_fd = -1)
   posix_spawnattr_setsigdefault(&attr, &ours);
   posix_spawnattr_setpgroup(&attr, 0);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
-  throw_if_interrupted();
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, args[0], &actions, &attr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
