@@ -16,6 +16,7 @@
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/core/threads.hpp"
+#include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::tracking {
 namespace {
@@ -154,7 +155,7 @@ std::string output_meta_json(const std::optional<std::string>& detection_meta,
                          {"use_external", false}};
   if (detection_meta) {
     try {
-      meta = nlohmann::json::parse(*detection_meta);
+      meta = io::parse_json(*detection_meta, source + ": \"meta\"", io::JsonKind::input);
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(source, "\"meta\"", "malformed JSON");
     } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range

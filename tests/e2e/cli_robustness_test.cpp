@@ -243,6 +243,19 @@ TEST(JsonFiles, ADuplicateKeyInTrainingPairsOrAScoreModelIsRefused) {
   EXPECT_FALSE(fs::exists(dir.path() / "l.json"));
 }
 
+TEST(JsonFiles, ADuplicateKeyInTheDetectionsMetaIsBadInput) {
+  TempDir dir;
+  std::string text = read_file(kData + "/detections.json");
+  text.insert(text.find('{', text.find("\"meta\"")) + 1, "\"use_camera\": false, ");
+  const auto det = dir.write("dmeta.json", text);
+  const auto out = dir.path() / "t.json";
+  const CommandResult r = run("track --detections " + det.string() + " --dataroot " + kData +
+                              " --split val --config cbmot-score --output " + out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_TRUE(has(r, "dmeta.json: \"meta\": key 'use_camera' is given twice")) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(JsonFiles, ANumberBeyondDoubleNamesItsKey) {
   TempDir dir;
   const auto cfg = dir.write("c17.json", R"({"preset":"cbmot-score","decay":1e400})");
