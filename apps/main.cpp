@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <optional>
 
 #include "command_names.hpp"
 #include "commands.hpp"
@@ -16,8 +17,15 @@
 int main(int argc, char** argv) {
   using scoretrack::build_info;
   using scoretrack::BuildInfo;
-  // Before any thread starts, so that every thread inherits the blocked signals.
-  scoretrack::app::SignalHandling signals;
+  // Before any thread starts, so that every thread inherits the blocked signals. (Even its one thread may
+  // not start on a loaded machine: a line, not std::terminate.)
+  std::optional<scoretrack::app::SignalHandling> signals;
+  try {
+    signals.emplace();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "[error] %s\n", e.what());
+    return 1;
+  }
   CLI::App app{"scoretrack: fast nuScenes-style 3D multi-object tracking and its evaluation"};
   app.require_subcommand(1);
   app.fallthrough();  // -v/-q also after the subcommand
@@ -58,6 +66,7 @@ int main(int argc, char** argv) {
     return 128 + s;
   };
   try {
+    scoretrack::app::check_version_alone(app, argc, argv);
     // A mistyped command is named, with the nearest real one (CLI11 would say "A subcommand is required").
     if (const std::string command = scoretrack::app::command_argument(argc, argv); !command.empty())
       scoretrack::app::check_command_name(app, command);

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <ctime>
 
+#include "python_script.hpp"
 #include "scoretrack/core/interrupt.hpp"
+#include "scoretrack/core/threads.hpp"
 #include "scoretrack/io/temp_file_registry.hpp"
 
 namespace scoretrack::app {
@@ -17,7 +19,7 @@ SignalHandling::SignalHandling(double grace_seconds) : grace_seconds_(grace_seco
   sigaddset(&signals_, SIGTERM);
   sigaddset(&signals_, SIGHUP);
   pthread_sigmask(SIG_BLOCK, &signals_, nullptr);
-  waiter_ = std::thread([this] { wait_for_signals(); });
+  waiter_ = start_thread("the signal handler", [this] { wait_for_signals(); });
 }
 
 SignalHandling::~SignalHandling() {
@@ -40,7 +42,8 @@ void SignalHandling::wait_for_signals() {
   grace.tv_nsec = static_cast<long>((grace_seconds_ - std::floor(grace_seconds_)) * 1e9);
   const int again = sigtimedwait(&signals_, nullptr, &grace);
   if (stopping_) return;
-  (void)again;  // a second signal or the timeout: force the exit
+  (void)again;             // a second signal or the timeout: force the exit
+  kill_running_scripts();  // first, so that no script writes into a folder removed below
   io::remove_registered_temp_files();
   _exit(128 + signal);
 }

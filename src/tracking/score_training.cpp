@@ -12,6 +12,8 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/core/interrupt.hpp"
+#include "scoretrack/core/threads.hpp"
+#include "scoretrack/io/json_parse.hpp"
 #include "scoretrack/sim/random.hpp"
 
 namespace scoretrack::tracking {
@@ -330,7 +332,7 @@ std::vector<TrainingPair> read_training_pairs(const std::string& path) {
   if (!in) throw InputError(path, "", "cannot open the training pairs");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = io::parse_json(in, path, io::JsonKind::input);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, "", "malformed JSON" + std::string(e.id == 101 ? "" : " (a number out of range)"));
   }
@@ -514,13 +516,13 @@ ScoreModel fit_network(const std::vector<TrainingPair>& pairs, const NetworkTrai
     if (threads == 1) {
       for (int k = 0; k < kChunks; ++k) run_chunk(k);
     } else {
-      std::vector<std::thread> pool;
+      ThreadGroup pool("the training's gradient chunks");  // each ends with its chunks
       for (int t = 0; t < threads; ++t) {
-        pool.emplace_back([&, t] {
+        pool.start([&, t] {
           for (int k = t; k < kChunks; k += threads) run_chunk(k);
         });
       }
-      for (auto& th : pool) th.join();
+      pool.join();
     }
     double loss = 0;
     for (const auto& g : grads) loss += g.loss_sum;

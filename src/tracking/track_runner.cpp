@@ -15,6 +15,8 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/core/interrupt.hpp"
+#include "scoretrack/core/threads.hpp"
+#include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::tracking {
 namespace {
@@ -153,7 +155,7 @@ std::string output_meta_json(const std::optional<std::string>& detection_meta,
                          {"use_external", false}};
   if (detection_meta) {
     try {
-      meta = nlohmann::json::parse(*detection_meta);
+      meta = io::parse_json(*detection_meta, source + ": \"meta\"", io::JsonKind::input);
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(source, "\"meta\"", "malformed JSON");
     } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range
@@ -282,7 +284,7 @@ FrameReadResult read_frames_in_order(const std::filesystem::path& detections,
   BoundedQueue<ParsedFrame> parsed_frames(32);
   BoundedQueue<std::vector<Box>> free_buffers(40);
   std::exception_ptr consumer_error;
-  std::thread consumer([&] {
+  std::thread consumer = start_thread("the tracking stage", [&] {
     try {
       while (auto f = parsed_frames.pop()) {
         consume(f->index, f->boxes, f->found);
