@@ -209,7 +209,8 @@ TEST(GridValidation, AnAxisRepeatedInAGridFileIsRefusedAsARepeatedGridIs) {
     load_grid_file(file);
     FAIL() << "a repeated axis was collapsed to its last value";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("g1.json: key 'decay' is given twice"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("g1.json: key 'decay' is given twice"), std::string::npos)
+        << e.what();
   }
   // The same name inside an axis' values is no axis of its own.
   EXPECT_EQ(load_grid_file(dir.write("g2.json", R"({"decay": [0.1], "max_age": [3, 4]})")).size(), 2u);
