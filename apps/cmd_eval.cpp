@@ -22,6 +22,7 @@
 #include "scoretrack/eval/metrics_output.hpp"
 #include "scoretrack/eval/run_evaluation.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/run_paths.hpp"
 #include "scoretrack/io/staging_directory.hpp"
 
 namespace scoretrack::app {
@@ -48,12 +49,18 @@ void run_eval(const EvalArgs& a) {
   options.distance_rounding = eval::parse_distance_rounding_option(a.distance_rounding);
   const eval::EvalConfig cfg =
       a.config.empty() ? eval::default_eval_config() : eval::load_eval_config(a.config);
+  // Every output path is checked before any work, side outputs as the main one; none may replace
+  // another or an input.
+  io::check_run_paths("eval", {{"--results", a.results, io::PathRole::input},
+                               {"--config", a.config, io::PathRole::config},
+                               {"--output-dir",
+                                a.output_dir,
+                                io::PathRole::output_folder,
+                                {"metrics_summary.json", "metrics_details.json", "metrics_per_scene.json"}},
+                               {"--events", a.events, io::PathRole::output_new_folder},
+                               {"--render-curves", a.render_curves, io::PathRole::output_folder, {"*.png"}}});
   if (!std::filesystem::is_regular_file(a.results))
     throw InputError(a.results, "", "results file does not exist");
-  // Every output path is checked before any work, side outputs as the main one.
-  io::check_output_directory(a.output_dir, "--output-dir");
-  if (!a.events.empty()) io::check_output_file_in_new_folder(a.events, "--events");
-  if (!a.render_curves.empty()) io::check_output_directory(a.render_curves, "--render-curves");
   // A missing plotting dependency is reported before any work is done.
   std::filesystem::path curves_script;
   if (!a.render_curves.empty()) {

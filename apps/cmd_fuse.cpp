@@ -15,6 +15,7 @@
 #include "scoretrack/fusion/fusion_runner.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/frames.hpp"
+#include "scoretrack/io/run_paths.hpp"
 
 namespace scoretrack::app {
 namespace {
@@ -69,7 +70,11 @@ void run_fuse(const FuseArgs& a, const CLI::App* cmd) {
   }
   if (a.tracks.empty() || a.with.empty() || a.output.empty())
     throw ConfigError("fuse needs --tracks, --with and --output");
-  io::check_output_file(a.output, "--output");
+  io::check_run_paths("fuse", {{"--tracks", a.tracks, io::PathRole::input},
+                               {"--with", a.with, io::PathRole::input},
+                               {"--frames", a.frame_order.frames, io::PathRole::input},
+                               {"--config", a.config, io::PathRole::config},
+                               {"--output", a.output, io::PathRole::output}});
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<io::Frame> frames = a.frame_order.resolve("fuse");
   fusion::FusionRunOptions options;

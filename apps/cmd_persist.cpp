@@ -12,6 +12,7 @@
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/run_paths.hpp"
 #include "scoretrack/persist/label_consistency.hpp"
 #include "scoretrack/persist/map_output.hpp"
 #include "scoretrack/persist/ois_config.hpp"
@@ -76,10 +77,13 @@ void run_persist(const PersistOptions& o) {
     eval_options.bin_edges = parse_bins(o.bins);
   }
   persist::validate(eval_options);
-  // Every output path is checked before any work.
-  for (const auto& [path, flag] :
-       {std::pair{&o.output, "--output"}, {&o.log, "--log"}, {&o.eval_json, "--eval-json"}})
-    if (!path->empty()) io::check_output_file(*path, flag);
+  // Every output path is checked before any work; none may replace another or an input.
+  io::check_run_paths("persist", {{"--input", o.input, io::PathRole::input},
+                                  {"--eval", o.eval, io::PathRole::input},
+                                  {"--config", o.config, io::PathRole::config},
+                                  {"--output", o.output, io::PathRole::output},
+                                  {"--log", o.log, io::PathRole::output},
+                                  {"--eval-json", o.eval_json, io::PathRole::output}});
 
   const auto sequences = persist::read_ois_input(o.input);
   std::size_t frames = 0, detections = 0;

@@ -14,6 +14,7 @@
 #include "scoretrack/eval/evaluate.hpp"
 #include "scoretrack/eval/event_log.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/run_paths.hpp"
 #include "scoretrack/io/staging_directory.hpp"
 
 namespace scoretrack::app {
@@ -72,7 +73,11 @@ void run_render(const RenderArgs& a) {
       throw ConfigError("--class: " + in_quotes(a.cls) + " is not a nuScenes tracking class");
   }
   const FrameRange range = parse_frame_range(a.frames);
-  io::check_output_directory(a.out, "--out");
+  io::check_run_paths(
+      "render",
+      {{"--results", a.results, io::PathRole::input},
+       {"--config", a.config, io::PathRole::config},
+       {"--out", a.out, io::PathRole::output_folder, {"events_" + a.scene + ".json", a.scene + "_*.png"}}});
   const auto script = find_script("render_scene.py");
   require_matplotlib("render");
   const eval::EvalConfig cfg =

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/run_paths.hpp"
 #include "scoretrack/persist/ois_simulation.hpp"
 #include "scoretrack/sim/detector_profile.hpp"
 #include "scoretrack/sim/simulate.hpp"
@@ -92,7 +93,13 @@ void add_simulate_command(CLI::App& app) {
                     "--samples-per-scene", "--camera-tracks"},
                    "with --ois (its options are --seed, --centroid-noise-scale and --odometry-drift)");
     }
-    io::check_output_directory(options->out_dir, "--out");
+    // A detector model kept in --out under a name simulate writes would be replaced by the run.
+    io::check_run_paths("simulate", {{"--detector-model", options->detector_model, io::PathRole::input},
+                                     {"--out",
+                                      options->out_dir,
+                                      io::PathRole::output_folder,
+                                      {"detections.json", "frames_meta.json", "camera_tracks.json",
+                                       "ois_frames.json", "ois_ground_truth.json"}}});
     if (*ois) {
       persist::validate(*ois_options);
       std::filesystem::create_directories(options->out_dir);

@@ -18,6 +18,7 @@
 #include "scoretrack/fusion/fusion_runner.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/frames.hpp"
+#include "scoretrack/io/run_paths.hpp"
 #include "scoretrack/tracking/track_file.hpp"
 #include "scoretrack/tracking/training_pairs.hpp"
 
@@ -129,9 +130,15 @@ void run_track(const TrackArgs& a, const CLI::App* cmd) {
         config.association != tracking::AssociationMethod::greedy)
       throw ConfigError(
           "--write-training-pairs needs the point tracker with greedy association and no per_class");
-    io::check_output_file(a.training_pairs, "--write-training-pairs");
   }
-  io::check_output_file(a.output, "--output");
+  io::check_run_paths("track", {{"--detections", a.detections, io::PathRole::input},
+                                {"--frames", a.frame_order.frames, io::PathRole::input},
+                                {"--config", a.config, io::PathRole::config},
+                                {a.score_model.empty() ? "score_model of --config" : "--score-model",
+                                 config.score_model, io::PathRole::input},
+                                {"--fuse", a.fuse, io::PathRole::input},
+                                {"--output", a.output, io::PathRole::output},
+                                {"--write-training-pairs", a.training_pairs, io::PathRole::output}});
   for (std::size_t i = 0; i < kNumDetectionClasses && !a.output_classes.empty(); ++i) {
     const auto cls = static_cast<ObjectClass>(i);
     if (config.output_classes.contains(cls) && !config.tracked_classes.contains(cls)) {
