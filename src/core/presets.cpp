@@ -10,6 +10,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/input_file.hpp"
 
 namespace scoretrack {
 namespace {
@@ -87,21 +88,19 @@ ConfigText read_config_text(const std::string& name_or_path, PresetKind kind) {
   std::error_code ec;
   const auto status = fs::status(name_or_path, ec);
   if (fs::is_regular_file(status)) {
-    std::ifstream in(name_or_path, std::ios::binary);
-    if (!in) throw ConfigError(excerpt(name_or_path, 512) + ": cannot open config file");
-    std::stringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw ConfigError(excerpt(name_or_path, 512) + ": cannot read config file");
+    std::string text = read_input_file(name_or_path, InputFileKind::config);
     if (find_preset(name_or_path, kind)) {
       spdlog::warn("'{}' names both a file and a preset: the file {} is read", excerpt(name_or_path, 512),
                    fs::absolute(name_or_path, ec).string());
     }
-    return {text.str(), name_or_path, false};
+    return {std::move(text), name_or_path, false};
   }
   if (const Preset* p = find_preset(name_or_path, kind))
     return {std::string(p->text), "preset " + std::string(p->name), true};
   const std::string known = concat("; the ", preset_kind_name(kind), " presets are ", preset_names(kind),
                                    " (scoretrack presets lists them)");
+  if (fs::is_directory(status))
+    throw ConfigError(concat(excerpt(name_or_path, 512), ": is a folder, not a file, and no preset", known));
   if (fs::exists(status))
     throw ConfigError(
         concat(excerpt(name_or_path, 512), ": not a regular file and not a preset name", known));

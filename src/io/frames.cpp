@@ -9,6 +9,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/input_file.hpp"
 #include "scoretrack/io/splits.hpp"
 
 namespace scoretrack::io {
@@ -30,12 +31,11 @@ void validate_frames(const std::vector<Frame>& frames, const std::string& source
 }
 
 std::vector<Frame> read_frames_meta(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open");
-  if (in.peek() == std::ifstream::traits_type::eof()) throw InputError(path.string(), "", "empty file");
+  const std::string text = read_input_file(path);
+  if (text.empty()) throw InputError(path.string(), "", "empty file");
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(in);
+    doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path.string(), "byte " + std::to_string(e.byte), "malformed JSON");
   } catch (const nlohmann::json::exception&) {  // out_of_range: a number beyond double's range

@@ -19,6 +19,7 @@
 #include "sample_fast_path.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/input_file.hpp"
 #include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/io/json_scan.hpp"
 
@@ -36,6 +37,10 @@ class FileDescriptor {
   explicit FileDescriptor(const std::filesystem::path& path)
       : fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {
     if (fd_ < 0) throw InputError(path.string(), "", std::string("cannot open: ") + std::strerror(errno));
+    if (const auto why = not_a_file_reason(fd_); !why.empty()) {
+      ::close(fd_);
+      throw InputError(path.string(), "", why);
+    }
   }
   FileDescriptor(const FileDescriptor&) = delete;
   FileDescriptor& operator=(const FileDescriptor&) = delete;

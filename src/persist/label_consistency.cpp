@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "json_fields.hpp"
+#include "scoretrack/core/input_file.hpp"
 #include "scoretrack/io/json_writer.hpp"
 #include "scoretrack/persist/object_map.hpp"
 
@@ -136,11 +137,7 @@ std::vector<GroundTruthSequence> parse_ois_ground_truth(const std::string& text,
 }
 
 std::vector<GroundTruthSequence> read_ois_ground_truth(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_ois_ground_truth(text.str(), path.string());
+  return parse_ois_ground_truth(read_input_file(path), path.string());
 }
 
 void validate(const ConsistencyOptions& options) {

@@ -7,6 +7,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/input_file.hpp"
 #include "scoretrack/core/presets.hpp"
 #include "scoretrack/io/json_writer.hpp"
 
@@ -107,11 +108,7 @@ std::optional<OisConfig> ois_preset(std::string_view name) {
 }
 
 OisConfig load_ois_config(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path.string() + ": cannot open config file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_ois_config(text.str(), path.string());
+  return parse_ois_config(read_input_file(path, InputFileKind::config), path.string());
 }
 
 OisConfig parse_ois_config(std::string_view text, const std::string& source) {

@@ -1,5 +1,6 @@
 #include "scoretrack/persist/ois_input.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/input_file.hpp"
 
 #include <fstream>
 #include <optional>
@@ -163,11 +164,7 @@ std::vector<OisSequence> parse_ois_input(const std::string& text, const std::str
 }
 
 std::vector<OisSequence> read_ois_input(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_ois_input(text.str(), path.string());
+  return parse_ois_input(read_input_file(path), path.string());
 }
 
 }  // namespace scoretrack::persist

@@ -7,6 +7,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/input_file.hpp"
 
 namespace scoretrack::sim {
 namespace {
@@ -61,13 +62,10 @@ DetectorParams apply_detector_profile(DetectorParams p, std::string_view profile
 
 DetectorParams apply_detector_model_file(DetectorParams p, const std::filesystem::path& file) {
   const std::string src = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(src + ": cannot open detector model file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = read_input_file(file, InputFileKind::config);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text.str());
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(src + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {

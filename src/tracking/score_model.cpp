@@ -7,6 +7,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/input_file.hpp"
 
 namespace scoretrack::tracking {
 namespace {
@@ -201,11 +202,10 @@ ScoreModel ScoreModel::from_json(const nlohmann::json& j, const std::string& sou
 }
 
 ScoreModel ScoreModel::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open score model file");
+  const std::string text = read_input_file(path, InputFileKind::config);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(path + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {

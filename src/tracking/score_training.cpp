@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/input_file.hpp"
 #include "scoretrack/sim/random.hpp"
 
 namespace scoretrack::tracking {
@@ -324,11 +325,10 @@ float torch_uniform(sim::Rng& rng, float bound) {
 }  // namespace
 
 std::vector<TrainingPair> read_training_pairs(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the training pairs");
+  const std::string text = read_input_file(path);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, "", "malformed JSON" + std::string(e.id == 101 ? "" : " (a number out of range)"));
   }

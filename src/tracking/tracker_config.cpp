@@ -12,6 +12,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/input_file.hpp"
 #include "scoretrack/core/presets.hpp"
 
 namespace scoretrack::tracking {
@@ -370,11 +371,7 @@ TrackerConfig parse_config_text(std::string_view text, const std::string& source
 }
 
 TrackerConfig load_config_file(const std::string& path, TrackerConfig base) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open config file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_config_text(text.str(), path, std::move(base));
+  return parse_config_text(read_input_file(path, InputFileKind::config), path, std::move(base));
 }
 
 nlohmann::json to_json(const TrackerConfig& c) {

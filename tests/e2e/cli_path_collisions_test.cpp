@@ -149,4 +149,46 @@ INSTANTIATE_TEST_SUITE_P(
         PathCase{"simulate --scenes 1 --detector-model @/sim/detections.json --out @/sim",
                  "simulate: --out @/sim writes detections.json over the --detector-model input"}));
 
+class FolderAsInputFile : public ::testing::TestWithParam<PathCase> {};
+
+TEST_P(FolderAsInputFile, IsNamedAsAFolderOnOneLine) {
+  TempDir dir;
+  populate(dir);
+  const std::string args = with_folder(GetParam().args, dir.path().string());
+  const std::string message = with_folder(GetParam().message, dir.path().string());
+  const auto r = run("-q " + args);
+  EXPECT_EQ(r.exit_code, GetParam().exit_code) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << args << "\n" << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "out")) << args;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cli, FolderAsInputFile,
+    ::testing::Values(
+        PathCase{"eval --results @/folder" GT " --output-dir @/out",
+                 "--results @/folder: is a folder, not a file"},
+        PathCase{"render --results @/folder --dataroot " SAMPLES " --scene scene-0003 --out @/out",
+                 "--results @/folder: is a folder, not a file"},
+        PathCase{"track --detections @/folder" GT " --config cbmot-score --output @/out.json",
+                 "--detections @/folder: is a folder, not a file"},
+        PathCase{"track --detections " SAMPLES "/detections.json --frames @/folder --config cbmot-score "
+                 "--output @/out.json",
+                 "--frames @/folder: is a folder, not a file"},
+        PathCase{"track --detections " SAMPLES "/detections.json" GT
+                 " --config cbmot-score --score-update learned --score-model @/folder --output @/out.json",
+                 "@/folder: is a folder, not a file"},
+        PathCase{"track --detections " SAMPLES "/detections.json" GT " --config @/folder --output @/out.json",
+                 "@/folder: is a folder, not a file, and no preset"},
+        PathCase{"fuse --tracks @/folder --with " SAMPLES "/camera_tracks.json" GT " --output @/out.json",
+                 "--tracks @/folder: is a folder, not a file"},
+        PathCase{"fuse --tracks " SAMPLES "/camera_tracks.json --with @/folder" GT " --output @/out.json",
+                 "--with @/folder: is a folder, not a file"},
+        PathCase{"simulate --scenes 1 --detector-model @/folder --out @/out",
+                 "@/folder: is a folder, not a file"},
+        PathCase{"persist --input @/folder --output @/out.json", "@/folder"},
+        PathCase{"persist --config @/folder --input @/frames.json --output @/out.json",
+                 "@/folder: is a folder, not a file, and no preset"},
+        PathCase{"learn-update --pairs @/folder --out @/out.json", "@/folder: is a folder, not a file", 3}));
+
 }  // namespace

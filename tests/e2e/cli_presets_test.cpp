@@ -85,11 +85,12 @@ TEST(Presets, AFolderOfAPresetsNameIsNotAConfig) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output,
             run("track --config " + (kConfigs / "scoretrack.json").string() + " --dump-config").output);
-  // A folder that is no preset's name is named as such.
+  // A folder that is no preset's name is named as a folder.
   fs::create_directory(dir.path() / "mine");
   const CommandResult folder = run_in(dir.path(), "track --config mine --dump-config");
   EXPECT_EQ(folder.exit_code, 2);
-  EXPECT_NE(folder.output.find("mine: not a regular file and not a preset name"), std::string::npos)
+  EXPECT_NE(folder.output.find("mine: is a folder, not a file, and no preset; the tracker presets are"),
+            std::string::npos)
       << folder.output;
 }
 

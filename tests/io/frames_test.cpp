@@ -20,6 +20,16 @@ std::string error_of(const std::string& content) {
   return "";
 }
 
+TEST(FramesMeta, AFolderIsNamedAsAFolderNotAnEmptyFile) {
+  TempDir dir;
+  try {
+    read_frames_meta(dir.path());
+    FAIL() << "a folder was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), dir.path().string() + ": is a folder, not a file");
+  }
+}
+
 TEST(FramesMeta, ReadsCenterPointFrameList) {
   TempDir dir;
   const auto frames = read_frames_meta(

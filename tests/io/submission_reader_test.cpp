@@ -36,6 +36,16 @@ std::string error_of(const std::string& content) {
   return "";
 }
 
+TEST(SubmissionReader, AFolderIsNamedAsAFolderNotAFailedRead) {
+  TempDir dir;
+  try {
+    SubmissionReader r(dir.path());
+    FAIL() << "a folder was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), dir.path().string() + ": is a folder, not a file");
+  }
+}
+
 TEST(SubmissionReader, IndexesSamplesAndParsesBoxes) {
   TempDir dir;
   const auto path = dir.write("d.json", file_with(det() + ", " + det("", "barrier")));
