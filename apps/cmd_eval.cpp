@@ -99,7 +99,8 @@ void run_eval(const EvalArgs& a) {
     curves.emplace(a.render_curves);
     const auto input = curves->path() / ".metrics";
     eval::write_evaluation_files(input, output, extra ? &*extra : nullptr);
-    run_python_script(curves_script, {input.string(), "--out", curves->path().string()},
+    run_python_script(curves_script,
+                      {input.string(), "--out", curves->path().string(), "--shown-as", a.render_curves},
                       "--render-curves " + a.render_curves);
   }
   std::optional<io::AtomicFile> events_file;

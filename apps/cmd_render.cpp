@@ -120,8 +120,9 @@ void run_render(const RenderArgs& a) {
   const auto events = staging.path() / name;
   io::write_file_atomically(events, eval::event_log_json(gt, scenes, result, cfg, request));
   std::vector<std::string> script_args = {
-      events.string(),        "--scene", a.scene, "--out", staging.path().string(), "--trail",
-      std::to_string(a.trail)};
+      events.string(),         "--scene",    a.scene, "--out", staging.path().string(), "--trail",
+      std::to_string(a.trail), "--shown-as", a.out};  // the message names --out, where publish() moves the
+                                                      // pictures
   if (!a.cls.empty()) script_args.insert(script_args.end(), {"--class", a.cls});
   if (!a.frames.empty()) script_args.insert(script_args.end(), {"--frames", a.frames});
   run_python_script(script, script_args, "render --out " + a.out);

@@ -120,12 +120,14 @@ def main():
     parser.add_argument("eval_dir", help="an eval --output-dir (metrics_details.json, metrics_summary.json)")
     parser.add_argument("--out", help="folder for the PNGs (default EVAL_DIR/plots)")
     parser.add_argument("--dpi", type=int, default=100)
+    # scoretrack draws into a hidden staging folder and moves the PNGs to --out only when all are drawn.
+    parser.add_argument("--shown-as", help="the folder named in the closing message (default: the PNGs' folder)")
     args = parser.parse_args()
     try:
         written = render(args.eval_dir, args.out, args.dpi)
     except ImportError as e:
         sys.exit("render_curves.py: %s" % e)
-    print("wrote %d PNGs to %s" % (len(written), os.path.dirname(written[0])))
+    print("wrote %d PNGs to %s" % (len(written), args.shown_as or os.path.dirname(written[0])))
 
 
 if __name__ == "__main__":

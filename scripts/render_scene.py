@@ -64,6 +64,8 @@ def main():
     parser.add_argument("--frames", help="A:B, frames A to B-1 (default: all)")
     parser.add_argument("--trail", type=int, default=5, help="frames of track history drawn (default 5)")
     parser.add_argument("--out", default=".")
+    # scoretrack draws into a hidden staging folder and moves the pictures to --out only when all are drawn.
+    parser.add_argument("--shown-as", help="the folder named in the closing message (default --out)")
     args = parser.parse_args()
     try:
         import matplotlib
@@ -213,7 +215,7 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "%s_summary.png" % args.scene), dpi=100)
     plt.close(fig)
-    print("wrote %d frame pictures and the summary of %s to %s" % (written, args.scene, args.out))
+    print("wrote %d frame pictures and the summary of %s to %s" % (written, args.scene, args.shown_as or args.out))
 
 
 if __name__ == "__main__":

@@ -511,5 +511,36 @@ TEST(Render, AFailingPictureScriptLeavesNoEventsFileOrPictures) {
   expect_no_staging_left(dir.path());
 }
 
+// A plotting script that draws one picture and closes with the line the real scripts print: the folder
+// named is --shown-as (where scoretrack moves the pictures), else where it drew them.
+const char* kClosingLineScript = R"(import sys, os
+out = sys.argv[sys.argv.index("--out") + 1]
+shown = sys.argv[sys.argv.index("--shown-as") + 1] if "--shown-as" in sys.argv else out
+open(os.path.join(out, "scene-9001_summary.png"), "w").write("png")
+print("wrote 1 PNG to %s" % shown)
+)";
+
+TEST(Render, TheClosingLineNamesOutNotTheStagingFolder) {
+  TempDir dir;
+  write_database(dir);
+  const auto out = dir.path() / "pics";
+  const CliRun r =
+      run(render_args(dir, out), dir, fake_python_env(dir, "render_scene.py", kClosingLineScript));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote 1 PNG to " + out.string() + "\n");
+  EXPECT_TRUE(std::filesystem::is_regular_file(out / "scene-9001_summary.png"));
+}
+
+TEST(EvalRenderCurves, TheClosingLineNamesTheFolderNotTheStagingFolder) {
+  TempDir dir;
+  write_database(dir);
+  const auto plots = dir.path() / "plots";
+  const CliRun r = run(eval_args(dir, "out") + " --render-curves " + plots.string(), dir,
+                       fake_python_env(dir, "render_curves.py", kClosingLineScript));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote 1 PNG to " + plots.string() + "\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find(".scoretrack-staging"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace scoretrack::eval
