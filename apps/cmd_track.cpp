@@ -134,7 +134,7 @@ void run_track(const TrackArgs& a, const CLI::App* cmd) {
   io::check_run_paths("track", {{"--detections", a.detections, io::PathRole::input},
                                 {"--frames", a.frame_order.frames, io::PathRole::input},
                                 {"--config", a.config, io::PathRole::config},
-                                {a.score_model.empty() ? "score_model of --config" : "--score-model",
+                                {a.score_model.empty() ? "--config score_model" : "--score-model",
                                  config.score_model, io::PathRole::input},
                                 {"--fuse", a.fuse, io::PathRole::input},
                                 {"--output", a.output, io::PathRole::output},

@@ -60,6 +60,7 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
 void populate(const TempDir& dir) {
   fs::copy_file(SAMPLES "/detections.json", dir.path() / "det.json");
   fs::copy_file(SAMPLES "/camera_tracks.json", dir.path() / "th.json");
+  fs::copy_file(SCORETRACK_SOURCE_DIR "/tests/tracking/data/score_model_small.json", dir.path() / "m.json");
   dir.write("ev/metrics_summary.json", read_file(SAMPLES "/camera_tracks.json"));
   dir.write("r/events_scene-0003.json", read_file(SAMPLES "/camera_tracks.json"));
   dir.write("frames.json", "{}");
@@ -106,6 +107,9 @@ INSTANTIATE_TEST_SUITE_P(
                  "is the --detections input"},
         PathCase{"track --detections " SAMPLES "/detections.json" GT " --config @/c.json --output @/c.json",
                  "track: --output @/c.json is the --config input"},
+        PathCase{"track --detections " SAMPLES "/detections.json" GT
+                 " --config cbmot-score --score-update learned --score-model @/m.json --output @/m.json",
+                 "track: --output @/m.json is the --score-model input"},
         PathCase{"track --detections " SAMPLES "/detections.json --frames @/frames.json --config cbmot-score "
                  "--output @/frames.json",
                  "track: --output @/frames.json is the --frames input"},
