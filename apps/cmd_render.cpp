@@ -15,6 +15,7 @@
 #include "scoretrack/eval/evaluate.hpp"
 #include "scoretrack/eval/event_log.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/run_paths.hpp"
 #include "scoretrack/io/staging_directory.hpp"
 
 namespace scoretrack::app {
@@ -73,7 +74,11 @@ void run_render(const RenderArgs& a) {
       throw ConfigError("--class: " + in_quotes(a.cls) + " is not a nuScenes tracking class");
   }
   const FrameRange range = parse_frame_range(a.frames);
-  io::check_output_directory(a.out, "--out");
+  io::check_run_paths(
+      "render",
+      {{"--results", a.results, io::PathRole::input},
+       {"--config", a.config, io::PathRole::config},
+       {"--out", a.out, io::PathRole::output_folder, {"events_" + a.scene + ".json", a.scene + "_*.png"}}});
   const auto script = find_script("render_scene.py");
   require_matplotlib("render");
   const eval::EvalConfig cfg =
@@ -116,8 +121,9 @@ void run_render(const RenderArgs& a) {
   const auto events = staging.path() / name;
   io::write_file_atomically(events, eval::event_log_json(gt, scenes, result, cfg, request));
   std::vector<std::string> script_args = {
-      events.string(),        "--scene", a.scene, "--out", staging.path().string(), "--trail",
-      std::to_string(a.trail)};
+      events.string(),         "--scene",    a.scene, "--out", staging.path().string(), "--trail",
+      std::to_string(a.trail), "--shown-as", a.out};  // the message names --out, where publish() moves the
+                                                      // pictures
   if (!a.cls.empty()) script_args.insert(script_args.end(), {"--class", a.cls});
   if (!a.frames.empty()) script_args.insert(script_args.end(), {"--frames", a.frames});
   run_python_script(script, script_args, "render --out " + a.out);

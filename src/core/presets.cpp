@@ -2,16 +2,15 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 #include <spdlog/spdlog.h>
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/input_file.hpp"
 
 namespace scoretrack {
 namespace {
@@ -101,17 +100,12 @@ ConfigText read_config_text(const std::string& name_or_path, PresetKind kind) {
   std::error_code ec;
   const auto status = fs::status(name_or_path, ec);
   if (fs::is_regular_file(status)) {
-    std::ifstream in(name_or_path, std::ios::binary);
-    if (!in) throw ConfigError(excerpt(name_or_path, 512) + ": cannot open config file");
-    std::stringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw ConfigError(excerpt(name_or_path, 512) + ": cannot read config file");
+    std::string text = read_input_file(name_or_path, InputFileKind::config);
     if (const Preset* p = find_preset(name_or_path, kind)) {
       // A file that cannot be a JSON config (e.g. the executable `scoretrack` in build/, the folder one
       // runs from) must not hide the preset, least of all a default one such as tune --base scoretrack.
-      const std::string& t = text.str();
-      const auto first = t.find_first_not_of(" \t\r\n");
-      if (first == std::string::npos || t[first] != '{') {
+      const auto first = text.find_first_not_of(" \t\r\n");
+      if (first == std::string::npos || text[first] != '{') {
         if (first_warning(name_or_path))
           spdlog::warn(
               "'{}' names both a file and a preset: the file {} is not a JSON config, the preset is used",
@@ -122,12 +116,14 @@ ConfigText read_config_text(const std::string& name_or_path, PresetKind kind) {
         spdlog::warn("'{}' names both a file and a preset: the file {} is read", excerpt(name_or_path, 512),
                      fs::absolute(name_or_path, ec).string());
     }
-    return {text.str(), name_or_path, false};
+    return {std::move(text), name_or_path, false};
   }
   if (const Preset* p = find_preset(name_or_path, kind))
     return {std::string(p->text), "preset " + std::string(p->name), true};
   const std::string known = concat("; the ", preset_kind_name(kind), " presets are ", preset_names(kind),
                                    " (scoretrack presets lists them)");
+  if (fs::is_directory(status))
+    throw ConfigError(concat(excerpt(name_or_path, 512), ": is a folder, not a file, and no preset", known));
   if (fs::exists(status))
     throw ConfigError(
         concat(excerpt(name_or_path, 512), ": not a regular file and not a preset name", known));

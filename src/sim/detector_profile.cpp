@@ -1,12 +1,11 @@
 #include "scoretrack/sim/detector_profile.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/input_file.hpp"
 #include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::sim {
@@ -62,13 +61,10 @@ DetectorParams apply_detector_profile(DetectorParams p, std::string_view profile
 
 DetectorParams apply_detector_model_file(DetectorParams p, const std::filesystem::path& file) {
   const std::string src = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(src + ": cannot open detector model file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = read_input_file(file, InputFileKind::config);
   nlohmann::json j;
   try {
-    j = io::parse_json(text.str(), src, io::JsonKind::config);
+    j = io::parse_json(text, src, io::JsonKind::config);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(src + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/input_file.hpp"
 #include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::tracking {
@@ -221,11 +221,10 @@ ScoreModel ScoreModel::from_json(const nlohmann::json& j, const std::string& sou
 }
 
 ScoreModel ScoreModel::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open score model file");
+  const std::string text = read_input_file(path, InputFileKind::config);
   nlohmann::json j;
   try {
-    j = io::parse_json(in, path, io::JsonKind::config);
+    j = io::parse_json(text, path, io::JsonKind::config);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(path + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const nlohmann::json::exception&) {

@@ -4,13 +4,13 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <unordered_set>
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
+#include "scoretrack/core/input_file.hpp"
 #include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/core/threads.hpp"
 #include "scoretrack/io/json_parse.hpp"
@@ -328,11 +328,10 @@ float torch_uniform(sim::Rng& rng, float bound) {
 }  // namespace
 
 std::vector<TrainingPair> read_training_pairs(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the training pairs");
+  const std::string text = read_input_file(path);
   nlohmann::json j;
   try {
-    j = io::parse_json(in, path, io::JsonKind::input);
+    j = io::parse_json(text, path, io::JsonKind::input);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, "", "malformed JSON" + std::string(e.id == 101 ? "" : " (a number out of range)"));
   }
