@@ -29,6 +29,9 @@ rm -rf "$py_build/site"
   --no-deps --target "$py_build/site" .)
 PYTHONPATH=$py_build/site SCORETRACK_BINARY=$py_build/scoretrack \
   "$PYTHON" -m pytest -q -p no:cacheprovider "$root/tests/python"
+# The thread-start failures, under an address-space limit that the ASan build cannot run in at all.
+SCORETRACK_UNSANITIZED_BINARY=$py_build/scoretrack "${BUILD_DIR:-$root/build-test}/test_e2e" \
+  --gtest_filter='ThreadStart.*' --gtest_brief=1
 # The installed command three ways (cmake --install, the .deb, pip's console script), from a scratch
 # folder with the checkout hidden; the .deb is built from the same tree, installed and removed again.
 BUILD_DIR=$py_build PIP_SITE=$py_build/site PYTHON=$PYTHON "$root/scripts/test_install.sh"

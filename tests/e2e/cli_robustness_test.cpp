@@ -4,6 +4,7 @@
 // fuse --config without a fusion stage, and files that shadow a preset without being a config.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <regex>
 #include <string>
@@ -70,14 +71,28 @@ TEST(ThreadCounts, TrackStartsNoMoreWorkersThanScenes) {
   EXPECT_EQ(read_file(one), read_file(many));
 }
 
+// The binary to run under an address-space limit. An AddressSanitizer build reserves terabytes of shadow
+// memory and cannot start under one at all, so scripts/test.sh runs these tests once more against its
+// unsanitized build (SCORETRACK_UNSANITIZED_BINARY); under ASan alone they are skipped.
+std::string limited_binary() {
+  if (const char* b = std::getenv("SCORETRACK_UNSANITIZED_BINARY")) return b;
+#if defined(__SANITIZE_ADDRESS__)
+  return "";
+#else
+  return SCORETRACK_BINARY;
+#endif
+}
+
 // A thread limit low enough that the workers cannot all start: glibc gives each thread a stack of
 // RLIMIT_STACK, so a 512 MB stack limit under a 2 GB address-space limit leaves room for a few only.
 TEST(ThreadStart, AThreadThatCannotBeStartedIsOneLineNamingItAndLeavesNoTemporaryFile) {
+  const std::string bin = limited_binary();
+  if (bin.empty()) GTEST_SKIP() << "an ASan build cannot run under an address-space limit";
   TempDir dir;
   const auto out = dir.path() / "t.json";
-  const CommandResult r = run_shell("ulimit -s 524288 && ulimit -v 2500000 && SCORETRACK_TMPFILE=named " +
-                                    std::string(SCORETRACK_BINARY) + " " + kTrack +
-                                    "--config cbmot-score --threads 8 --output " + out.string());
+  const CommandResult r =
+      run_shell("ulimit -s 524288 && ulimit -v 2500000 && SCORETRACK_TMPFILE=named " + bin + " " + kTrack +
+                "--config cbmot-score --threads 8 --output " + out.string());
   if (r.exit_code == 0) GTEST_SKIP() << "every thread started under the limits:\n" << r.output;
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(has(r, "cannot start a thread for ")) << r.output;
@@ -87,13 +102,15 @@ TEST(ThreadStart, AThreadThatCannotBeStartedIsOneLineNamingItAndLeavesNoTemporar
 }
 
 TEST(ThreadStart, EvalWithoutThreadsToReadWithIsOneLineNamingWhatCouldNotStart) {
+  const std::string bin = limited_binary();
+  if (bin.empty()) GTEST_SKIP() << "an ASan build cannot run under an address-space limit";
   TempDir dir;
   const auto tracks = dir.path() / "tracks.json";
   ASSERT_EQ(run(kTrack + "--config cbmot-score --threads 1 --output " + tracks.string()).exit_code, 0);
   const auto out = dir.path() / "ev";
-  const CommandResult r = run_shell(
-      "ulimit -s 1048576 && ulimit -v 1500000 && " + std::string(SCORETRACK_BINARY) + " eval --results " +
-      tracks.string() + " --dataroot " + kData + " --split val --threads 8 --output-dir " + out.string());
+  const CommandResult r =
+      run_shell("ulimit -s 1048576 && ulimit -v 1500000 && " + bin + " eval --results " + tracks.string() +
+                " --dataroot " + kData + " --split val --threads 8 --output-dir " + out.string());
   if (r.exit_code == 0) GTEST_SKIP() << "every thread started under the limits:\n" << r.output;
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(has(r, "cannot start a thread for ")) << r.output;
