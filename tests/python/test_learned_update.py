@@ -116,6 +116,7 @@ def test_kalman_tracker_scores_equal_numpy():
             track[j] = numpy_score(model, min(max(track[j] - decay, 0.0), 1.0), frames[i][j])
             assert got[i][40 * j] == track[j], (i, j)
     config["score_update"] = "mul"
+    del config["score_model"]  # read by the learned update only: refused beside mul
     assert run_tracker(config, frames)[-1] != got[-1]  # the learned update is not the closed form
 
 
