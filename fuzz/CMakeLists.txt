@@ -7,7 +7,7 @@ set(SCORETRACK_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=und
 # Only the modules holding readers, instrumented for coverage (building the whole library with
 # instrumentation would double the build for code no target reaches).
 set(SCORETRACK_FUZZ_LIB_SOURCES
-    src/core/interrupt.cpp src/eval/eval_config.cpp src/eval/ground_truth.cpp src/eval/gt_loader.cpp src/eval/python_json.cpp
+    src/core/input_file.cpp src/core/interrupt.cpp src/eval/eval_config.cpp src/eval/ground_truth.cpp src/eval/gt_loader.cpp src/eval/python_json.cpp
     src/eval/table_stream.cpp src/eval/tracking_results.cpp src/eval/parallel_for.cpp src/eval/numpy_compat.cpp
     src/tracking/tracker_config.cpp src/tracking/score_model.cpp src/tracking/fusion_config.cpp
     src/tracking/hungarian_associator.cpp
