@@ -1,11 +1,14 @@
 // scoretrack compare: a regression gate between two evaluations (metrics_summary.json files).
 #include <iostream>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "commands.hpp"
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/eval/summary_compare.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/run_paths.hpp"
 
 namespace scoretrack::app {
 namespace {
@@ -17,7 +20,16 @@ struct CompareArgs {
 
 void run_compare(const CompareArgs& a) {
   const auto tolerances = eval::parse_tolerances(a.tolerance);
-  if (!a.junit.empty()) io::check_output_file(a.junit, "--junit");
+  if (!a.junit.empty()) {
+    // The report must not replace what it compares: either summary, or the per-scene file read beside it.
+    std::vector<io::RunPath> paths{{"--junit", a.junit, io::PathRole::output}};
+    for (const auto& [flag, given] : {std::pair{"NEW", a.fresh}, std::pair{"BASELINE", a.baseline}}) {
+      const auto summary = eval::summary_file(given);
+      paths.push_back({flag, summary, io::PathRole::input});
+      paths.push_back({flag, summary.parent_path() / "metrics_per_scene.json", io::PathRole::input});
+    }
+    io::check_run_paths("compare", paths);
+  }
   const auto fresh = eval::read_summary_figures(a.fresh);
   const auto baseline = eval::read_summary_figures(a.baseline);
   const auto checks = eval::check_tolerances(fresh, baseline, tolerances, a.allow_nan);

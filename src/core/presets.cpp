@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <mutex>
 #include <nlohmann/json.hpp>
-#include <set>
 
-#include <spdlog/spdlog.h>
+#include <fmt/format.h>
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/core/excerpt.hpp"
@@ -83,18 +81,6 @@ std::string preset_description(const Preset& preset) {
   return "";
 }
 
-namespace {
-
-// Whether `path` is warned about for the first time (a command may read its config more than once).
-bool first_warning(const std::string& path) {
-  static std::mutex mutex;
-  static std::set<std::string> warned;
-  const std::lock_guard lock(mutex);
-  return warned.insert(path).second;
-}
-
-}  // namespace
-
 ConfigText read_config_text(const std::string& name_or_path, PresetKind kind) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -106,20 +92,19 @@ ConfigText read_config_text(const std::string& name_or_path, PresetKind kind) {
       // runs from) must not hide the preset, least of all a default one such as tune --base scoretrack.
       const auto first = text.find_first_not_of(" \t\r\n");
       if (first == std::string::npos || text[first] != '{') {
-        if (first_warning(name_or_path))
-          spdlog::warn(
-              "'{}' names both a file and a preset: the file {} is not a JSON config, the preset is used",
-              excerpt(name_or_path, 512), fs::absolute(name_or_path, ec).string());
-        return {std::string(p->text), "preset " + std::string(p->name), true};
+        return {std::string(p->text), "preset " + std::string(p->name), true,
+                fmt::format("'{}' names both a file and a preset: the file {} is not a JSON config, the "
+                            "preset is used",
+                            excerpt(name_or_path, 512), fs::absolute(name_or_path, ec).string())};
       }
-      if (first_warning(name_or_path))
-        spdlog::warn("'{}' names both a file and a preset: the file {} is read", excerpt(name_or_path, 512),
-                     fs::absolute(name_or_path, ec).string());
+      return {std::move(text), name_or_path, false,
+              fmt::format("'{}' names both a file and a preset: the file {} is read",
+                          excerpt(name_or_path, 512), fs::absolute(name_or_path, ec).string())};
     }
-    return {std::move(text), name_or_path, false};
+    return {std::move(text), name_or_path, false, ""};
   }
   if (const Preset* p = find_preset(name_or_path, kind))
-    return {std::string(p->text), "preset " + std::string(p->name), true};
+    return {std::string(p->text), "preset " + std::string(p->name), true, ""};
   const std::string known = concat("; the ", preset_kind_name(kind), " presets are ", preset_names(kind),
                                    " (scoretrack presets lists them)");
   if (fs::is_directory(status))

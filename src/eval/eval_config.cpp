@@ -1,5 +1,6 @@
 #include "scoretrack/eval/eval_config.hpp"
 
+#include <spdlog/spdlog.h>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -174,6 +175,7 @@ EvalConfig default_eval_config() {
 
 EvalConfig load_eval_config(const std::filesystem::path& name_or_path) {
   const ConfigText config = read_config_text(name_or_path.string(), PresetKind::eval);
+  if (!config.warning.empty()) spdlog::warn("{}", config.warning);
   nlohmann::ordered_json j;
   try {
     j = io::parse_json<nlohmann::ordered_json>(config.text, config.source, io::JsonKind::config);

@@ -1,5 +1,6 @@
 #include "scoretrack/persist/ois_config.hpp"
 
+#include <spdlog/spdlog.h>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -186,6 +187,7 @@ OisConfig parse_ois_config(std::string_view text, const std::string& source) {
 
 OisConfig load_ois_config_or_preset(const std::string& name_or_path) {
   const ConfigText config = read_config_text(name_or_path, PresetKind::ois);
+  if (!config.warning.empty()) spdlog::warn("{}", config.warning);
   return parse_ois_config(config.text, config.source);
 }
 

@@ -1,5 +1,6 @@
 #include "scoretrack/sweep/parameter_grid.hpp"
 
+#include <spdlog/spdlog.h>
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -190,6 +191,7 @@ std::vector<GridAxis> axes_from_json(const nlohmann::ordered_json& j, const std:
 
 std::vector<GridAxis> load_grid_file(const std::filesystem::path& name_or_path) {
   const ConfigText grid = read_config_text(name_or_path.string(), PresetKind::grid);
+  if (!grid.warning.empty()) spdlog::warn("{}", grid.warning);
   nlohmann::ordered_json j;
   try {
     // A repeated axis is refused (as a repeated --grid is), as is any key given twice.

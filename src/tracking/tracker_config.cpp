@@ -1,5 +1,6 @@
 #include "scoretrack/tracking/tracker_config.hpp"
 
+#include <spdlog/spdlog.h>
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -552,6 +553,7 @@ void validate_runnable(const TrackerConfig& c) {
 
 TrackerConfig load_config(const std::string& name_or_path) {
   const ConfigText config = read_config_text(name_or_path, PresetKind::tracker);
+  if (!config.warning.empty()) spdlog::warn("{}", config.warning);
   return parse_config_text(config.text, config.source);
 }
 

@@ -453,6 +453,25 @@ TEST(Compare, AnUnwritableJunitPathIsRefusedBeforeTheComparison) {
   EXPECT_EQ(r.out.find("Overall"), std::string::npos) << r.out;
 }
 
+TEST(Compare, AJunitPathNamingAnInputIsRefusedAndTheInputKept) {
+  TempDir dir;
+  write_summary(dir.path() / "new" / "metrics_summary.json", 0.7, 0.6, 100);
+  write_summary(dir.path() / "base" / "metrics_summary.json", 0.7, 0.6, 100);
+  std::ofstream(dir.path() / "new" / "metrics_per_scene.json") << "{}";
+  const std::string fresh = (dir.path() / "new").string(), base = (dir.path() / "base").string();
+  const std::string before = slurp(dir.path() / "base" / "metrics_summary.json");
+  for (const std::string& junit : {base + "/metrics_summary.json", fresh + "/metrics_per_scene.json",
+                                   fresh + "/../new/metrics_summary.json"}) {
+    const CliRun r = run("compare " + fresh + " " + base + " --junit " + junit, dir);
+    EXPECT_EQ(r.status, 2) << junit;
+    EXPECT_NE(r.err.find("--junit"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("input"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("Overall"), std::string::npos) << r.out;
+  }
+  EXPECT_EQ(slurp(dir.path() / "base" / "metrics_summary.json"), before);
+  EXPECT_EQ(slurp(dir.path() / "new" / "metrics_per_scene.json"), "{}");
+}
+
 TEST(Compare, ToleranceSyntax) {
   const auto t = parse_tolerances("amota=0.005,ids=5%");
   ASSERT_EQ(t.size(), 2u);

@@ -33,6 +33,8 @@ struct ConfigText {
   std::string text;
   std::string source;  // the path, or "preset NAME": how messages name it
   bool builtin = false;
+  // Set when the name is both a regular file and a preset: which one was taken. The loader logs it.
+  std::string warning;
 };
 // ConfigError naming the argument when it is neither (listing the presets of `kind`) or unreadable.
 ConfigText read_config_text(const std::string& name_or_path, PresetKind kind);
