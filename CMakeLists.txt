@@ -27,6 +27,10 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+# NLopt's derivative-free optimisers (tune --search bobyqa|neldermead|sbplx), Debian's libnlopt-cxx-dev.
+# Found by file: its two CMake packages (nlopt, nlopt_cxx) share one name.
+find_path(NLOPT_INCLUDE_DIR nlopt.hpp REQUIRED)
+find_library(NLOPT_CXX_LIBRARY nlopt_cxx REQUIRED)
 
 # The reference trackers compute distances in float32 numpy arithmetic; fused
 # multiply-add would change the last bit and with it gate decisions.
@@ -72,6 +76,8 @@ set_target_properties(scoretrack_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(scoretrack_lib PRIVATE -fno-semantic-interposition)
 target_link_libraries(scoretrack_lib PUBLIC simdjson::simdjson nlohmann_json::nlohmann_json
                       spdlog::spdlog Eigen3::Eigen Threads::Threads)
+target_include_directories(scoretrack_lib PRIVATE ${NLOPT_INCLUDE_DIR})
+target_link_libraries(scoretrack_lib PRIVATE ${NLOPT_CXX_LIBRARY})
 
 file(GLOB SCORETRACK_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(scoretrack ${SCORETRACK_APP_SOURCES})

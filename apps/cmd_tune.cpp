@@ -48,8 +48,9 @@ void run_tune_command(TuneArgs& a) {
   o.inputs.gt_cache = a.cache.options();
   if (o.threads == 0) o.threads = std::max(1u, std::thread::hardware_concurrency());
   // Every parameter and output is checked before the inputs are read.
+  tune::check_search(o.search);
   io::check_output_file(o.out, "--out");
-  (void)tracking::load_config(o.base);
+  o.base_config = tune::load_tune_base(o.base);
   std::filesystem::path plot_script;
   std::optional<io::StagingDirectory> report;
   const std::string report_what = "tune --report " + o.report_dir.string();
@@ -105,6 +106,9 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--max-rounds", o.max_rounds, "Rounds of the coordinate search at most")
       ->check(integer_in<std::size_t>(1, 1000))
       ->capture_default_str();
+  cmd->add_option("--search", o.search,
+                  "coordinate (per class) | bobyqa | neldermead | sbplx (NLopt, on the overall score)")
+      ->capture_default_str();
   cmd->add_option("--report", o.report_dir,
                   "Folder for the detector statistics, plots and before/after table");
   cmd->add_option("--out", o.out, "The tuned config to write (a config track --config takes)")->required();
@@ -116,6 +120,10 @@ void add_tune_command(CLI::App& app) {
     // --scenes replaces the split: a --split given with it would be ignored (as eval refuses it).
     if (cmd->count("--split") && !args->scenes.empty())
       throw ConfigError("tune: give either --split or --scenes, not both");
+    // The NLopt searches have no rounds: --max-rounds would be ignored.
+    if (cmd->count("--max-rounds") && args->options.search != "coordinate")
+      throw ConfigError("tune: --max-rounds bounds the coordinate search only, not --search " +
+                        excerpt(args->options.search));
     run_tune_command(*args);
   });
 }

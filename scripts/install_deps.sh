@@ -7,6 +7,7 @@
 set -euo pipefail
 base=(build-essential cmake libsimdjson-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
       libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev time
+      libnlopt-cxx-dev  # tune --search bobyqa|neldermead|sbplx
       dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps finds the .deb's library dependencies
       pybind11-dev python3-dev python3-pytest python3-setuptools python3-wheel python3-pip python3-matplotlib
       python3-numpy libopenblas0-pthread libblas3  # numpy on both BLAS: scripts/test_distance_rounding.sh

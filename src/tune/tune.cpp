@@ -8,17 +8,20 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/core/threads.hpp"
 #include "scoretrack/eval/hota.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/sweep/input_fingerprint.hpp"
+#include "scoretrack/tune/nlopt_search.hpp"
 #include "scoretrack/tune/stats_prior.hpp"
 
 namespace scoretrack::tune {
@@ -68,7 +71,8 @@ Score score_from_json(const nlohmann::json& j) {
 // What the state file belongs to: a state written for other inputs or settings is not reused. The inputs
 // are fingerprinted as a sweep folder's are (the detections' content hash included).
 std::string fingerprint(const TuneOptions& o) {
-  return fmt::format("{}|{}|{}", sweep::input_fingerprint(o.inputs).dump(), o.base, metric_name(o.metric));
+  return fmt::format("{}|{}|{}|{}", sweep::input_fingerprint(o.inputs).dump(), o.base, metric_name(o.metric),
+                     o.search);
 }
 
 // The evaluations of this tune and of the runs it resumes, keyed by the config's JSON text. Read when
@@ -174,14 +178,26 @@ std::filesystem::path state_file(const std::filesystem::path& out) {
   return std::filesystem::path(out.string() + ".tune-state.jsonl");
 }
 
-TuneOutcome run_tune(const TuneOptions& o) {
-  if (!(o.minutes > 0)) throw ConfigError("tune: --minutes must be positive");
-  tracking::TrackerConfig base = tracking::load_config(o.base);
+void check_search(const std::string& search) {
+  if (search != "coordinate" && !nlopt_method(search))
+    throw ConfigError("tune: --search must be coordinate, bobyqa, neldermead or sbplx, not '" +
+                      excerpt(search) + "'");
+}
+
+tracking::TrackerConfig load_tune_base(const std::string& name) {
+  tracking::TrackerConfig base = tracking::load_config(name);
   if (base.tracker != tracking::TrackerKind::kalman || !base.per_class.empty() || base.fusion) {
-    throw ConfigError("tune: --base " + o.base +
+    throw ConfigError("tune: --base " + name +
                       " must be a Kalman tracker config without per_class entries or a fusion stage "
                       "(e.g. the preset scoretrack)");
   }
+  return base;
+}
+
+TuneOutcome run_tune(const TuneOptions& o) {
+  if (!(o.minutes > 0)) throw ConfigError("tune: --minutes must be positive");
+  check_search(o.search);
+  tracking::TrackerConfig base = o.base_config ? *o.base_config : load_tune_base(o.base);
   // The state file is checked (a folder, a damaged line) before anything is loaded.
   io::check_output_file(state_file(o.out), "--out's state file");
   EvaluationLog log(state_file(o.out), fingerprint(o));
@@ -263,13 +279,24 @@ TuneOutcome run_tune(const TuneOptions& o) {
       metric_name(o.metric), out.before.overall, o.base, out.prior.overall, from_prior ? "prior" : "base");
 
   spdlog::info("tune: stage 3/3, searching for {:.1f} min", std::max(0.0, budget - elapsed()) / 60.0);
-  const SearchResult found = coordinate_search(
-      from_prior ? prior : base, from_prior ? out.prior : out.before, kalman_search_keys(base), evaluate,
-      o.max_rounds, [&](const SearchProgress& p) {
-        spdlog::info("tune: round {}, {}: {} configs tried, best {} {:.4f}, {:.1f} min left", p.round + 1,
-                     p.key, p.evaluations + 2, metric_name(o.metric), p.best_overall,
-                     std::max(0.0, budget - elapsed()) / 60.0);
-      });
+  const auto& start_config = from_prior ? prior : base;
+  const auto& start_score = from_prior ? out.prior : out.before;
+  const auto nlopt = nlopt_method(o.search);
+  const SearchResult found =
+      nlopt ? nlopt_search(start_config, start_score, kalman_search_keys(base), evaluate, *nlopt,
+                           std::numeric_limits<std::size_t>::max(),
+                           [&](const SearchProgress& p) {
+                             spdlog::info("tune: {}: {} configs tried, best {} {:.4f}, {:.1f} min left",
+                                          o.search, p.evaluations + 2, metric_name(o.metric), p.best_overall,
+                                          std::max(0.0, budget - elapsed()) / 60.0);
+                           })
+            : coordinate_search(start_config, start_score, kalman_search_keys(base), evaluate, o.max_rounds,
+                                [&](const SearchProgress& p) {
+                                  spdlog::info(
+                                      "tune: round {}, {}: {} configs tried, best {} {:.4f}, {:.1f} min left",
+                                      p.round + 1, p.key, p.evaluations + 2, metric_name(o.metric),
+                                      p.best_overall, std::max(0.0, budget - elapsed()) / 60.0);
+                                });
   out.config = found.config;
   out.after = found.score;
   out.evaluations = found.evaluations + 2;
@@ -301,6 +328,7 @@ nlohmann::ordered_json tuned_config_json(const TuneOutcome& r, const TuneOptions
   if (!o.inputs.scenes.empty()) rec["scenes"] = o.inputs.scenes;
   rec["base"] = o.base;
   rec["metric"] = metric_name(o.metric);
+  rec["search"] = o.search;
   rec["minutes"] = o.minutes;
   rec["search_minutes"] = r.search_seconds / 60.0;
   rec["evaluations"] = r.evaluations;

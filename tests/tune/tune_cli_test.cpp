@@ -145,6 +145,29 @@ TEST_F(TuneCli, BadParametersAreRefusedBeforeAnyWork) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST_F(TuneCli, AnNloptSearchWritesAConfigTrackTakesAndRecordsItsMethod) {
+  const auto out = tmp_.path() / "nlopt.json";
+  const std::string args = "tune --detections " + data() + "/detections.json --dataroot " + data() +
+                           " --split val --minutes 0.2 --threads 2 --out " + out.string();
+  auto r = run(args + " --search sbplx --max-rounds 2");
+  EXPECT_EQ(r.exit_code, 2) << r.output;  // no rounds to bound: refused, not ignored
+  EXPECT_NE(r.output.find("--max-rounds bounds the coordinate search only"), std::string::npos) << r.output;
+  r = run(args + " --search simplex");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--search must be coordinate, bobyqa, neldermead or sbplx"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  r = run(args + " --search bobyqa");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(j["tuned"]["search"], "bobyqa");
+  EXPECT_GE(j["tuned"]["after"]["overall"].get<double>(), j["tuned"]["before"]["overall"].get<double>());
+  const auto t =
+      run("track --detections " + data() + "/detections.json --dataroot " + data() +
+          " --split val --config " + out.string() + " --output " + (tmp_.path() / "t.json").string());
+  EXPECT_EQ(t.exit_code, 0) << t.output;
+}
+
 // A folder of the scripts whose plot_detector_stats.py fails (standing in for a full disk).
 fs::path failing_scripts(const fs::path& dir) {
   const auto scripts = dir / "scripts";

@@ -8,6 +8,7 @@
 // search is deterministic, and the evaluations it repeats are read back instead of run.
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "scoretrack/sweep/sweep_inputs.hpp"
@@ -23,12 +24,15 @@ struct TuneOutcome;
 
 struct TuneOptions {
   sweep::SweepInputRequest inputs;
-  std::string base = "scoretrack";  // a Kalman tracker preset or config file
-  double minutes = 10.0;            // search budget, wall clock, summed over resumed runs
+  std::string base = "scoretrack";                     // a Kalman tracker preset or config file
+  std::optional<tracking::TrackerConfig> base_config;  // `base` loaded (load_tune_base); else read here
+  double minutes = 10.0;                               // search budget, wall clock, summed over resumed runs
   TuneMetric metric = TuneMetric::amota;
   unsigned threads = 2;               // configs evaluated at once
   bool ignore_extra_samples = false;  // detections outside the split or scenes: skipped, not an error
-  std::size_t max_rounds = 12;
+  std::size_t max_rounds = 12;        // of the coordinate search
+  // The search of stage 3: "coordinate" (coordinate_search.hpp) or an NLopt method (nlopt_search.hpp).
+  std::string search = "coordinate";
   std::filesystem::path out;         // TUNED.json
   std::filesystem::path report_dir;  // optional: detector_stats.json, tune_report.{json,md}
   // Called with the outcome before OUT is written and the state file removed (the report is drawn
@@ -47,6 +51,13 @@ struct TuneOutcome {
 
 // The state file of `out`: OUT.tune-state.jsonl (removed when the tune finishes).
 std::filesystem::path state_file(const std::filesystem::path& out);
+
+// The config `base` names, refused (ConfigError) unless it is a Kalman tracker config without per_class
+// entries or a fusion stage.
+tracking::TrackerConfig load_tune_base(const std::string& base);
+
+// ConfigError unless `search` is "coordinate", "bobyqa", "neldermead" or "sbplx".
+void check_search(const std::string& search);
 
 TuneOutcome run_tune(const TuneOptions& options);
 

@@ -1,0 +1,163 @@
+#include "scoretrack/tune/nlopt_search.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <nlopt.hpp>
+
+#include "scoretrack/core/error.hpp"
+
+namespace scoretrack::tune {
+namespace {
+
+// One searched number: a key, for one class (per-class keys) or shared.
+struct Coordinate {
+  std::string parameter;  // "kalman.r_pos.car" or "decay"
+  const SearchKey* key;
+};
+
+std::vector<Coordinate> coordinates(const tracking::TrackerConfig& start,
+                                    const std::vector<SearchKey>& keys) {
+  std::vector<Coordinate> out;
+  for (const SearchKey& k : keys) {
+    if (!k.per_class) {
+      out.push_back({k.name, &k});
+      continue;
+    }
+    for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+      if (start.output_classes.contains(static_cast<ObjectClass>(c)))
+        out.push_back({k.name + "." + std::string(kClassNames[c]), &k});
+    }
+  }
+  return out;
+}
+
+double to_x(const SearchKey& k, double v) {
+  v = std::clamp(v, k.lo, k.hi);
+  return k.multiplicative ? std::log(v) : v;
+}
+
+double from_x(const SearchKey& k, double x) {
+  return std::clamp(k.multiplicative ? std::exp(x) : x, k.lo, k.hi);
+}
+
+// `start` with every coordinate set from x; nullopt when validate refuses the combination.
+std::optional<tracking::TrackerConfig> config_at(tracking::TrackerConfig config,
+                                                 const std::vector<Coordinate>& coords,
+                                                 const std::vector<double>& x) {
+  try {
+    for (std::size_t i = 0; i < coords.size(); ++i)
+      tracking::set_parameter(config, coords[i].parameter, fmt::format("{}", from_x(*coords[i].key, x[i])));
+    tracking::validate(config);
+  } catch (const ConfigError&) {
+    return std::nullopt;
+  }
+  return config;
+}
+
+nlopt::algorithm algorithm_of(NloptMethod m) {
+  switch (m) {
+    case NloptMethod::bobyqa:
+      return nlopt::LN_BOBYQA;
+    case NloptMethod::neldermead:
+      return nlopt::LN_NELDERMEAD;
+    case NloptMethod::sbplx:
+      return nlopt::LN_SBPLX;
+  }
+  return nlopt::LN_BOBYQA;
+}
+
+// What the objective shares with the search: the best config so far and why it stopped.
+struct Objective {
+  const tracking::TrackerConfig* start;
+  const std::vector<Coordinate>* coords;
+  const BatchEvaluator* evaluate;
+  const std::function<void(const SearchProgress&)>* progress;
+  nlopt::opt* opt;
+  SearchResult best;
+  std::exception_ptr error;
+};
+
+// Minimised: the overall score, negated. A refused combination scores as the worst possible config.
+double objective(const std::vector<double>& x, std::vector<double>& /*gradient*/, void* data) {
+  auto& o = *static_cast<Objective*>(data);
+  try {
+    const auto config = config_at(*o.start, *o.coords, x);
+    if (!config) return 1.0;
+    const auto scores = (*o.evaluate)({*config});
+    if (!scores.front()) {
+      o.best.budget_spent = true;
+      o.opt->force_stop();
+      return 1.0;
+    }
+    ++o.best.evaluations;
+    const Score& s = *scores.front();
+    const bool improved = std::isfinite(s.overall) && s.overall > o.best.score.overall + 1e-12;
+    if (improved) {
+      o.best.config = *config;
+      o.best.score = s;
+    }
+    // Logged when the best improves and every 10th evaluation: one line per evaluation floods small sets.
+    if (*o.progress && (improved || o.best.evaluations % 10 == 0))
+      (*o.progress)({0, "", o.best.evaluations, o.best.score.overall});
+    return std::isfinite(s.overall) ? -s.overall : 1.0;
+  } catch (...) {
+    // NLopt's C++ wrapper would turn this into "nlopt failure": kept and rethrown after optimize().
+    o.error = std::current_exception();
+    o.opt->force_stop();
+    return 1.0;
+  }
+}
+
+}  // namespace
+
+std::optional<NloptMethod> nlopt_method(std::string_view name) {
+  if (name == "bobyqa") return NloptMethod::bobyqa;
+  if (name == "neldermead") return NloptMethod::neldermead;
+  if (name == "sbplx") return NloptMethod::sbplx;
+  return std::nullopt;
+}
+
+SearchResult nlopt_search(const tracking::TrackerConfig& start, const Score& start_score,
+                          const std::vector<SearchKey>& keys, const BatchEvaluator& evaluate,
+                          NloptMethod method, std::size_t max_evaluations,
+                          const std::function<void(const SearchProgress&)>& progress) {
+  const std::vector<Coordinate> coords = coordinates(start, keys);
+  Objective o{&start, &coords, &evaluate, &progress, nullptr, SearchResult{start, start_score, 0, 0, false},
+              nullptr};
+  if (coords.empty() || max_evaluations == 0) return o.best;
+  const auto n = static_cast<unsigned>(coords.size());
+  std::vector<double> x(n), lower(n), upper(n), step(n), tolerance(n);
+  for (unsigned i = 0; i < n; ++i) {
+    const SearchKey& k = *coords[i].key;
+    x[i] = to_x(k, key_value(start, coords[i].parameter));
+    lower[i] = to_x(k, k.lo);
+    upper[i] = to_x(k, k.hi);
+    step[i] = k.multiplicative ? std::log(k.first_step) : k.first_step;
+    // Stop refining a coordinate below what coordinate_search's narrowest step would try.
+    tolerance[i] = step[i] / 64.0;
+  }
+  nlopt::opt opt(algorithm_of(method), n);
+  o.opt = &opt;
+  opt.set_min_objective(objective, &o);
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_initial_step(step);
+  opt.set_xtol_abs(tolerance);
+  opt.set_maxeval(static_cast<int>(std::min<std::size_t>(max_evaluations, 1u << 30)));
+  double minimum = 0.0;
+  try {
+    opt.optimize(x, minimum);
+  } catch (const nlopt::forced_stop&) {
+    // the budget, or an error kept in o.error
+  } catch (const nlopt::roundoff_limited&) {
+    // converged as far as the objective's resolution allows
+  } catch (const std::invalid_argument& e) {
+    throw Error(std::string("tune: NLopt refused the search's set-up: ") + e.what());
+  }
+  if (o.error) std::rethrow_exception(o.error);
+  return o.best;
+}
+
+}  // namespace scoretrack::tune

@@ -1,0 +1,104 @@
+#include "scoretrack/tune/nlopt_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace scoretrack::tune {
+namespace {
+
+tracking::TrackerConfig kalman_base() {
+  return *tracking::preset("scoretrack");
+}
+
+// A smooth objective with a known optimum: r_pos at 0.2 x (class index + 1) m, the decay at 0.3.
+Score objective(const tracking::TrackerConfig& config) {
+  Score s;
+  const double decay_term = std::pow(config.decay - 0.3, 2);
+  double sum = 0;
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
+    const double r = config.kalman.classes[c].noise.position;
+    s.classes[c] = 1.0 - std::pow(std::log(r / (0.2 * (c + 1))), 2) - decay_term;
+    sum += s.classes[c];
+  }
+  s.overall = sum / kNumTrackingClasses;
+  return s;
+}
+
+const std::vector<SearchKey> kKeys = {{"kalman.r_pos", true, true, 2.0, 0.02, 20.0},
+                                      {"decay", false, false, 0.05, 0.0, 0.5}};
+
+BatchEvaluator counting(std::size_t& calls, std::size_t budget = 100000) {
+  return [&calls, budget](const std::vector<tracking::TrackerConfig>& configs) {
+    std::vector<std::optional<Score>> out;
+    for (const auto& c : configs) {
+      out.push_back(calls < budget ? std::optional<Score>(objective(c)) : std::nullopt);
+      ++calls;
+    }
+    return out;
+  };
+}
+
+TEST(NloptSearch, EveryMethodClimbsTowardsTheOptimumOfASmoothObjective) {
+  const auto base = kalman_base();
+  for (const auto method : {NloptMethod::bobyqa, NloptMethod::neldermead, NloptMethod::sbplx}) {
+    std::size_t calls = 0;
+    const auto r = nlopt_search(base, objective(base), kKeys, counting(calls), method, 3000);
+    EXPECT_GT(r.score.overall, objective(base).overall + 0.1) << static_cast<int>(method);
+    EXPECT_NEAR(r.config.decay, 0.3, 0.05) << static_cast<int>(method);
+    EXPECT_NEAR(std::log(r.config.kalman.classes[0].noise.position / 0.2), 0.0, 0.2)
+        << static_cast<int>(method);
+    EXPECT_EQ(r.evaluations, calls);
+    EXPECT_DOUBLE_EQ(r.score.overall, objective(r.config).overall);  // the score belongs to the config
+    EXPECT_FALSE(r.budget_spent);
+  }
+}
+
+TEST(NloptSearch, IsDeterministicStopsWhenTheBudgetIsSpentAndNeverEndsBelowTheStart) {
+  const auto base = kalman_base();
+  std::size_t c1 = 0, c2 = 0, c3 = 0;
+  const auto a = nlopt_search(base, objective(base), kKeys, counting(c1), NloptMethod::bobyqa, 500);
+  const auto b = nlopt_search(base, objective(base), kKeys, counting(c2), NloptMethod::bobyqa, 500);
+  EXPECT_EQ(tracking::to_json(a.config), tracking::to_json(b.config));
+  EXPECT_EQ(c1, c2);
+  const auto cut = nlopt_search(base, objective(base), kKeys, counting(c3, 5), NloptMethod::bobyqa, 500);
+  EXPECT_TRUE(cut.budget_spent);
+  EXPECT_EQ(cut.evaluations, 5u);
+  EXPECT_GE(cut.score.overall, objective(base).overall);
+  // A start already at the optimum is kept: nothing scores better.
+  auto top = base;
+  tracking::set_parameter(top, "decay", "0.3");
+  for (std::size_t c = 0; c < kNumTrackingClasses; ++c)
+    tracking::set_parameter(top, "kalman.r_pos." + std::string(kClassNames[c]),
+                            std::to_string(0.2 * (c + 1)));
+  std::size_t c4 = 0;
+  const auto kept = nlopt_search(top, objective(top), kKeys, counting(c4), NloptMethod::sbplx, 200);
+  EXPECT_GE(kept.score.overall, objective(top).overall);
+}
+
+TEST(NloptSearch, AnErrorOfTheEvaluatorIsRethrownAsItself) {
+  const auto base = kalman_base();
+  const BatchEvaluator failing =
+      [](const std::vector<tracking::TrackerConfig>&) -> std::vector<std::optional<Score>> {
+    throw std::runtime_error("evaluation failed: disk full");
+  };
+  try {
+    (void)nlopt_search(base, objective(base), kKeys, failing, NloptMethod::bobyqa, 100);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "evaluation failed: disk full");
+  }
+}
+
+TEST(NloptSearch, MethodNames) {
+  EXPECT_EQ(nlopt_method("bobyqa"), NloptMethod::bobyqa);
+  EXPECT_EQ(nlopt_method("neldermead"), NloptMethod::neldermead);
+  EXPECT_EQ(nlopt_method("sbplx"), NloptMethod::sbplx);
+  EXPECT_FALSE(nlopt_method("coordinate"));
+  EXPECT_FALSE(nlopt_method("BOBYQA"));
+}
+
+}  // namespace
+}  // namespace scoretrack::tune
