@@ -6,7 +6,8 @@
 # configs already in WORK are reused.
 # Usage: scripts/tune_profiles_table.sh WORK [MINUTES [PROFILE...]]
 #   (defaults: 10 minutes; centerpoint noisy thresholded camera; tuning set 150 scenes of seed 11,
-#   held-aside set 150 scenes of seed 7; TUNE_SCENES / TEST_SCENES / TUNE_SEED / TEST_SEED override)
+#   held-aside set 150 scenes of seed 7; TUNE_SCENES / TEST_SCENES / TUNE_SEED / TEST_SEED override;
+#   SEARCHES="coordinate bobyqa sbplx" tunes once with each `tune --search` and adds a row for each)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${SCORETRACK_BIN:-$root/build/scoretrack}
@@ -23,10 +24,21 @@ sim() {  # dir seed scenes profile
 for p in "${profiles[@]}"; do
   sim "$work/tune-$p" "${TUNE_SEED:-11}" "${TUNE_SCENES:-150}" "$p"
   sim "$work/test-$p" "${TEST_SEED:-7}" "${TEST_SCENES:-150}" "$p"
-  [[ -f $work/tuned-$p.json ]] || "$bin" -q tune --detections "$work/tune-$p/detections.json" --dataroot "$work/tune-$p" --split val \
-    --minutes "$minutes" --out "$work/tuned-$p.json" --report "$work/report-$p"
+  rows=()
+  for search in ${SEARCHES:-coordinate}; do
+    # The coordinate search's file keeps the name it had before --search existed.
+    name=tuned-$p
+    [[ $search == coordinate ]] || name=tuned-$p-$search
+    [[ -f $work/$name.json ]] || "$bin" -q tune --detections "$work/tune-$p/detections.json" --dataroot "$work/tune-$p" --split val \
+      --minutes "$minutes" --search "$search" --out "$work/$name.json" --report "$work/report-$p-$search"
+    label=tuned
+    [[ -z ${SEARCHES:-} ]] || label="tuned ($search)"
+    rows+=("$label=$work/$name.json")
+  done
   echo "### profile $p (tuned ${minutes} min on seed ${TUNE_SEED:-11}, ${TUNE_SCENES:-150} scenes; held-aside seed ${TEST_SEED:-7}, ${TEST_SCENES:-150} scenes)"
-  python3 -c "import json,sys; t=json.load(open(sys.argv[1]))['tuned']; print('tuning data: AMOTA %.3f -> %.3f, %d configs in %.1f min' % (t['before']['overall'], t['after']['overall'], t['evaluations'], t['search_minutes']))" "$work/tuned-$p.json"
-  SCORETRACK_BIN=$bin "$root/scripts/tracker_table.sh" "$work/test-$p" scoretrack "tuned=$work/tuned-$p.json" cbmot-score
+  for r in "${rows[@]}"; do
+    python3 -c "import json,sys; t=json.load(open(sys.argv[2]))['tuned']; print('%s, tuning data: AMOTA %.3f -> %.3f, %d configs in %.1f min' % (sys.argv[1], t['before']['overall'], t['after']['overall'], t['evaluations'], t['search_minutes']))" "${r%%=*}" "${r#*=}"
+  done
+  SCORETRACK_BIN=$bin "$root/scripts/tracker_table.sh" "$work/test-$p" scoretrack "${rows[@]}" cbmot-score
   echo
 done
