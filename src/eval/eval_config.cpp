@@ -176,6 +176,10 @@ EvalConfig default_eval_config() {
 EvalConfig load_eval_config(const std::filesystem::path& name_or_path) {
   const ConfigText config = read_config_text(name_or_path.string(), PresetKind::eval);
   if (!config.warning.empty()) spdlog::warn("{}", config.warning);
+  return eval_config_from_text(config);
+}
+
+EvalConfig eval_config_from_text(const ConfigText& config) {
   nlohmann::ordered_json j;
   try {
     j = io::parse_json<nlohmann::ordered_json>(config.text, config.source, io::JsonKind::config);

@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/presets.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::sweep {
 namespace {
@@ -68,8 +70,11 @@ nlohmann::ordered_json input_fingerprint(const SweepInputRequest& r) {
   j["split"] = r.split;
   j["scenes"] = r.scenes;
   // The config as read, not the file: the same config under another name or layout is the same input.
-  j["eval_config"] = r.eval_config.empty() ? eval::default_eval_config().source
-                                           : eval::load_eval_config(r.eval_config).source;
+  // Read without load_eval_config's file-beside-preset warning: the load that follows logs it.
+  j["eval_config"] =
+      r.eval_config.empty()
+          ? eval::default_eval_config().source
+          : eval::eval_config_from_text(read_config_text(r.eval_config.string(), PresetKind::eval)).source;
   j["camera"] =
       r.camera.empty() ? nlohmann::ordered_json(nullptr) : file_fingerprint(r.camera, "camera file");
   return j;
@@ -82,7 +87,7 @@ std::optional<nlohmann::ordered_json> read_input_fingerprint(const std::filesyst
   std::ifstream in(path);
   if (!in) throw InputError(path.string(), "", "cannot open");
   try {
-    auto j = nlohmann::ordered_json::parse(in);
+    auto j = io::parse_json<nlohmann::ordered_json>(in, path.string(), io::JsonKind::input);
     if (!j.is_object()) throw InputError(path.string(), "", "expected an object");
     return j;
   } catch (const nlohmann::json::parse_error& e) {

@@ -8,6 +8,7 @@
 
 #include "scoretrack/core/error.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/json_parse.hpp"
 
 namespace scoretrack::sweep {
 
@@ -22,7 +23,8 @@ std::vector<SweepRow> read_results(const std::filesystem::path& dir) {
     if (line.empty()) continue;
     nlohmann::ordered_json j;  // ordered: the parameter columns keep the grid's axis order
     try {
-      j = nlohmann::ordered_json::parse(line);
+      j = io::parse_json<nlohmann::ordered_json>(line, path.string() + ": line " + std::to_string(n),
+                                                 io::JsonKind::input);
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(path.string(), "line " + std::to_string(n),
                        "malformed JSON at column " + std::to_string(e.byte));

@@ -189,7 +189,7 @@ INSTANTIATE_TEST_SUITE_P(
         PathCase{"fuse --tracks " SAMPLES "/camera_tracks.json --with @/folder" GT " --output @/out.json",
                  "--with @/folder: is a folder, not a file"},
         PathCase{"simulate --scenes 1 --detector-model @/folder --out @/out",
-                 "@/folder: is a folder, not a file"},
+                 "--detector-model @/folder: is a folder, not a file"},
         PathCase{"persist --input @/folder --output @/out.json", "@/folder"},
         PathCase{"persist --config @/folder --input @/frames.json --output @/out.json",
                  "@/folder: is a folder, not a file, and no preset"},

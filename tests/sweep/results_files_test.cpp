@@ -43,6 +43,24 @@ TEST(ResultsFiles, RowsRoundTripThroughJsonlIncludingNaN) {
   EXPECT_NE(csv.find("\n1,0.1,mul,nan,"), std::string::npos) << csv;
 }
 
+TEST(ResultsFiles, ARowWithAKeyGivenTwiceIsRefusedNamingItsLine) {
+  const auto dir = testing::fresh_dir("duplicate-key");
+  write_results(dir, {row(0, 0.1, 0.5), row(1, 0.2, 0.6)});
+  std::string text = testing::read_bytes(dir / kResultsJsonl);
+  const auto second = text.find('\n') + 1;
+  text.insert(second + 1, "\"index\": 7, ");  // {"index": 7, "index": 1, ...
+  io::write_file_atomically(dir / kResultsJsonl, text);
+  try {
+    (void)read_results(dir);
+    FAIL() << "read";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(kResultsJsonl), std::string::npos) << what;
+    EXPECT_NE(what.find("line 2"), std::string::npos) << what;
+    EXPECT_NE(what.find("'index' is given twice"), std::string::npos) << what;
+  }
+}
+
 TEST(ResultsFiles, ReadingKeepsTheParameterOrderSoAMergeWritesTheSameColumns) {
   const auto dir = testing::fresh_dir("param-order");
   SweepRow r = row(0, 0.1, 0.5);

@@ -614,6 +614,22 @@ TEST(SweepInputs, AResumeWithAnotherEvalConfigIsRefused) {
   EXPECT_NE(r.output.find("2 already done, 0 to run"), std::string::npos) << r.output;
 }
 
+TEST(SweepInputs, AFingerprintWithAKeyGivenTwiceIsRefusedNamingTheFile) {
+  const auto dir = fresh_dir("fp_duplicate");
+  const auto out = dir / "sw";
+  const auto flags = fingerprint::flags_with(simulated_data() / "detections.json");
+  ASSERT_EQ(run_cli("sweep " + flags + " --out " + out.string()).exit_code, 0);
+  std::string text = read_bytes(out / kInputsFile);
+  text.insert(text.find('{') + 1, "\"split\": \"train\", ");
+  io::write_file_atomically(out / kInputsFile, text);
+  const auto before = read_bytes(out / kResultsJsonl);
+  const auto r = run_cli("sweep " + flags + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find((out / kInputsFile).string() + ": key 'split' is given twice"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(read_bytes(out / kResultsJsonl), before);
+}
+
 TEST(SweepInputs, AFolderWithRowsButNoFingerprintIsRefusedSayingHowToProceed) {
   const auto dir = fresh_dir("fp_old");
   const auto out = dir / "sw";

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "scoretrack/core/classes.hpp"
+#include "scoretrack/core/presets.hpp"
 
 namespace scoretrack::eval {
 
@@ -64,5 +65,7 @@ EvalConfig default_eval_config();
 EvalConfig eval_config_from_json(const nlohmann::ordered_json& j, const std::string& source_name);
 // A config file, or else an eval preset name ("tracking_nips_2019").
 EvalConfig load_eval_config(const std::filesystem::path& name_or_path);
+// The config of a text read_config_text gave (its warning, if any, is the caller's to log).
+EvalConfig eval_config_from_text(const ConfigText& config);
 
 }  // namespace scoretrack::eval
