@@ -121,6 +121,7 @@ void add_tune_command(CLI::App& app) {
     if (cmd->count("--split") && !args->scenes.empty())
       throw ConfigError("tune: give either --split or --scenes, not both");
     // The NLopt searches have no rounds: --max-rounds would be ignored.
+    tune::check_search(args->options.search);
     if (cmd->count("--max-rounds") && args->options.search != "coordinate")
       throw ConfigError("tune: --max-rounds bounds the coordinate search only, not --search " +
                         excerpt(args->options.search));

@@ -26,7 +26,7 @@ for p in "${profiles[@]}"; do
   sim "$work/test-$p" "${TEST_SEED:-7}" "${TEST_SCENES:-150}" "$p"
   rows=()
   for search in ${SEARCHES:-coordinate}; do
-    # The coordinate search's file keeps the name it had before --search existed.
+    # The coordinate search's config keeps the name it had before --search existed.
     name=tuned-$p
     [[ $search == coordinate ]] || name=tuned-$p-$search
     [[ -f $work/$name.json ]] || "$bin" -q tune --detections "$work/tune-$p/detections.json" --dataroot "$work/tune-$p" --split val \

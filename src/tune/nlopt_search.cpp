@@ -1,6 +1,7 @@
 #include "scoretrack/tune/nlopt_search.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -42,13 +43,17 @@ double from_x(const SearchKey& k, double x) {
   return std::clamp(k.multiplicative ? std::exp(x) : x, k.lo, k.hi);
 }
 
-// `start` with every coordinate set from x; nullopt when validate refuses the combination.
+// `start` with every coordinate NLopt moved from `x0` set from x (one it left keeps the start's exact
+// value: exp(log(v)) need not be v, and a disabled threshold is no 0); nullopt when validate refuses it.
 std::optional<tracking::TrackerConfig> config_at(tracking::TrackerConfig config,
                                                  const std::vector<Coordinate>& coords,
+                                                 const std::vector<double>& x0,
                                                  const std::vector<double>& x) {
   try {
-    for (std::size_t i = 0; i < coords.size(); ++i)
+    for (std::size_t i = 0; i < coords.size(); ++i) {
+      if (x[i] == x0[i]) continue;
       tracking::set_parameter(config, coords[i].parameter, fmt::format("{}", from_x(*coords[i].key, x[i])));
+    }
     tracking::validate(config);
   } catch (const ConfigError&) {
     return std::nullopt;
@@ -72,6 +77,7 @@ nlopt::algorithm algorithm_of(NloptMethod m) {
 struct Objective {
   const tracking::TrackerConfig* start;
   const std::vector<Coordinate>* coords;
+  const std::vector<double>* x0;
   const BatchEvaluator* evaluate;
   const std::function<void(const SearchProgress&)>* progress;
   nlopt::opt* opt;
@@ -83,7 +89,7 @@ struct Objective {
 double objective(const std::vector<double>& x, std::vector<double>& /*gradient*/, void* data) {
   auto& o = *static_cast<Objective*>(data);
   try {
-    const auto config = config_at(*o.start, *o.coords, x);
+    const auto config = config_at(*o.start, *o.coords, *o.x0, x);
     if (!config) return 1.0;
     const auto scores = (*o.evaluate)({*config});
     if (!scores.front()) {
@@ -124,9 +130,6 @@ SearchResult nlopt_search(const tracking::TrackerConfig& start, const Score& sta
                           NloptMethod method, std::size_t max_evaluations,
                           const std::function<void(const SearchProgress&)>& progress) {
   const std::vector<Coordinate> coords = coordinates(start, keys);
-  Objective o{&start, &coords, &evaluate, &progress, nullptr, SearchResult{start, start_score, 0, 0, false},
-              nullptr};
-  if (coords.empty() || max_evaluations == 0) return o.best;
   const auto n = static_cast<unsigned>(coords.size());
   std::vector<double> x(n), lower(n), upper(n), step(n), tolerance(n);
   for (unsigned i = 0; i < n; ++i) {
@@ -135,26 +138,39 @@ SearchResult nlopt_search(const tracking::TrackerConfig& start, const Score& sta
     lower[i] = to_x(k, k.lo);
     upper[i] = to_x(k, k.hi);
     step[i] = k.multiplicative ? std::log(k.first_step) : k.first_step;
-    // Stop refining a coordinate below what coordinate_search's narrowest step would try.
-    tolerance[i] = step[i] / 64.0;
+    tolerance[i] = step[i] / 64.0;  // a coordinate is refined to 1/64 of its first step
   }
-  nlopt::opt opt(algorithm_of(method), n);
-  o.opt = &opt;
-  opt.set_min_objective(objective, &o);
-  opt.set_lower_bounds(lower);
-  opt.set_upper_bounds(upper);
-  opt.set_initial_step(step);
-  opt.set_xtol_abs(tolerance);
-  opt.set_maxeval(static_cast<int>(std::min<std::size_t>(max_evaluations, 1u << 30)));
-  double minimum = 0.0;
+  const std::vector<double> x0 = x;
+  Objective o{
+      &start, &coords, &x0, &evaluate, &progress, nullptr, SearchResult{start, start_score, 0, 0, false},
+      nullptr};
+  if (coords.empty() || max_evaluations == 0) return o.best;
+  const char* name = method == NloptMethod::bobyqa       ? "bobyqa"
+                     : method == NloptMethod::neldermead ? "neldermead"
+                                                         : "sbplx";
   try {
+    nlopt::opt opt(algorithm_of(method), n);
+    o.opt = &opt;
+    opt.set_min_objective(objective, &o);
+    opt.set_lower_bounds(lower);
+    opt.set_upper_bounds(upper);
+    opt.set_initial_step(step);
+    opt.set_xtol_abs(tolerance);
+    opt.set_maxeval(static_cast<int>(std::min<std::size_t>(max_evaluations, 1u << 30)));
+    double minimum = 0.0;
     opt.optimize(x, minimum);
   } catch (const nlopt::forced_stop&) {
     // the budget, or an error kept in o.error
   } catch (const nlopt::roundoff_limited&) {
     // converged as far as the objective's resolution allows
-  } catch (const std::invalid_argument& e) {
-    throw Error(std::string("tune: NLopt refused the search's set-up: ") + e.what());
+  } catch (const std::exception& e) {
+    // NLopt's own failure (its result codes as exceptions): what was found so far is kept, as when the
+    // budget ends, rather than lost with every evaluation (a resumed tune would retrace to it again).
+    if (o.error) std::rethrow_exception(o.error);
+    if (o.best.evaluations == 0)
+      throw Error(fmt::format("tune --search {}: NLopt failed: {}", name, e.what()));
+    spdlog::warn("tune --search {}: NLopt stopped: {}; keeping the best of {} configs", name, e.what(),
+                 o.best.evaluations);
   }
   if (o.error) std::rethrow_exception(o.error);
   return o.best;

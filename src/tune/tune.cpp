@@ -20,6 +20,7 @@
 #include "scoretrack/core/threads.hpp"
 #include "scoretrack/eval/hota.hpp"
 #include "scoretrack/io/atomic_file.hpp"
+#include "scoretrack/io/json_parse.hpp"
 #include "scoretrack/sweep/input_fingerprint.hpp"
 #include "scoretrack/tune/nlopt_search.hpp"
 #include "scoretrack/tune/stats_prior.hpp"
@@ -104,10 +105,14 @@ class EvaluationLog {
       };
       nlohmann::json j;
       try {
-        j = nlohmann::json::parse(line);
+        j = io::parse_json(line, path.string() + ": line " + std::to_string(n), io::JsonKind::input);
       } catch (const nlohmann::json::exception&) {
         if (cut_off) break;
         bad("not a state record: malformed JSON");
+      } catch (const InputError& e) {  // a key given twice, a number beyond double
+        if (cut_off) break;
+        const std::string what = e.what(), prefix = path.string() + ": line " + std::to_string(n) + ": ";
+        bad("not a state record: " + (what.starts_with(prefix) ? what.substr(prefix.size()) : what));
       }
       if (n == 1) {
         if (!j.is_object() || !j.contains("fingerprint"))

@@ -75,7 +75,39 @@ TEST(NloptSearch, IsDeterministicStopsWhenTheBudgetIsSpentAndNeverEndsBelowTheSt
                             std::to_string(0.2 * (c + 1)));
   std::size_t c4 = 0;
   const auto kept = nlopt_search(top, objective(top), kKeys, counting(c4), NloptMethod::sbplx, 200);
-  EXPECT_GE(kept.score.overall, objective(top).overall);
+  EXPECT_EQ(tracking::to_json(kept.config), tracking::to_json(top));
+  EXPECT_GT(c4, 1u);
+}
+
+// What a resumed tune relies on: the configs asked for depend only on the scores given back, so a rerun
+// with a larger budget asks for the same configs first (the state file answers them) and then goes on.
+TEST(NloptSearch, ARerunAsksForTheSameConfigsInTheSameOrderAndTheFirstIsTheStart) {
+  const auto base = kalman_base();
+  for (const auto method : {NloptMethod::bobyqa, NloptMethod::neldermead, NloptMethod::sbplx}) {
+    const auto requests = [&](std::size_t budget) {
+      std::vector<std::string> asked;
+      const BatchEvaluator evaluate = [&](const std::vector<tracking::TrackerConfig>& configs) {
+        std::vector<std::optional<Score>> out;
+        for (const auto& c : configs) {
+          if (asked.size() >= budget) {
+            out.push_back(std::nullopt);
+            continue;
+          }
+          asked.push_back(tracking::to_json(c).dump());
+          out.push_back(objective(c));
+        }
+        return out;
+      };
+      (void)nlopt_search(base, objective(base), kKeys, evaluate, method, 1000);
+      return asked;
+    };
+    const auto first = requests(15), rerun = requests(60);
+    ASSERT_EQ(first.size(), 15u);
+    ASSERT_GT(rerun.size(), first.size());
+    EXPECT_EQ(std::vector<std::string>(rerun.begin(), rerun.begin() + 15), first) << static_cast<int>(method);
+    // NLopt starts at the start point: that config, bit for bit (no exp(log(v)) rounding), is asked first.
+    EXPECT_EQ(first.front(), tracking::to_json(base).dump()) << static_cast<int>(method);
+  }
 }
 
 TEST(NloptSearch, AnErrorOfTheEvaluatorIsRethrownAsItself) {

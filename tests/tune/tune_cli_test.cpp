@@ -161,6 +161,8 @@ TEST_F(TuneCli, AnNloptSearchWritesAConfigTrackTakesAndRecordsItsMethod) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(slurp(out));
   EXPECT_EQ(j["tuned"]["search"], "bobyqa");
+  EXPECT_GT(j["tuned"]["evaluations"].get<int>(), 2);  // the search ran beyond the base and the prior
+  EXPECT_FALSE(fs::exists(out.string() + ".tune-state.jsonl"));
   EXPECT_GE(j["tuned"]["after"]["overall"].get<double>(), j["tuned"]["before"]["overall"].get<double>());
   const auto t =
       run("track --detections " + data() + "/detections.json --dataroot " + data() +
@@ -211,6 +213,13 @@ TEST_F(TuneCli, AFailingReportLeavesNeitherAHalfReportNorAReplacedOutAndTheRerun
   EXPECT_NE(r.output.find(state.string() + ": line 2: not a state record"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("loading"), std::string::npos) << r.output;
   EXPECT_EQ(slurp(out), "{\"old\":1}\n");
+  // So is a record with a key given twice (nlohmann-json alone would keep the last value).
+  std::ofstream(state, std::ios::trunc)
+      << kept.substr(0, second) << "{\"seconds\": 1, " << kept.substr(second + 1);
+  r = run(tune_args(out));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find(state.string() + ": line 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'seconds' is given twice"), std::string::npos) << r.output;
 
   std::ofstream(state, std::ios::trunc) << kept;
   r = run(tune_args(out) + " --report " + report.string());
