@@ -5,34 +5,15 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "search_objective.hpp"
+
 namespace scoretrack::tune {
 namespace {
 
-tracking::TrackerConfig kalman_base() {
-  return *tracking::preset("scoretrack");
-}
-
-// A separable objective with a known optimum per class: r_pos at 0.2 x (class index + 1) m, the decay at
-// 0.3; each class's score peaks at 1.
-constexpr double optimum_r_pos(std::size_t c) {
-  return 0.2 * (c + 1);
-}
-
-Score objective(const tracking::TrackerConfig& config) {
-  Score s;
-  const double decay_term = std::pow(config.decay - 0.3, 2);
-  double sum = 0;
-  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
-    const double r = config.kalman.classes[c].noise.position;
-    s.classes[c] = 1.0 - std::pow(std::log(r / optimum_r_pos(c)), 2) - decay_term;
-    sum += s.classes[c];
-  }
-  s.overall = sum / kNumTrackingClasses;
-  return s;
-}
-
-const std::vector<SearchKey> kKeys = {{"kalman.r_pos", true, true, 2.0, 0.02, 20.0},
-                                      {"decay", false, false, 0.05, 0.0, 0.5}};
+using testing::kalman_base;
+using testing::kKeys;
+using testing::objective;
+using testing::optimum_r_pos;
 
 TEST(CoordinateSearch, FindsEachClassesOwnOptimumOfASeparableObjective) {
   const auto base = kalman_base();

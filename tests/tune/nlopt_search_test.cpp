@@ -6,29 +6,15 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "search_objective.hpp"
+
 namespace scoretrack::tune {
 namespace {
 
-tracking::TrackerConfig kalman_base() {
-  return *tracking::preset("scoretrack");
-}
-
-// A smooth objective with a known optimum: r_pos at 0.2 x (class index + 1) m, the decay at 0.3.
-Score objective(const tracking::TrackerConfig& config) {
-  Score s;
-  const double decay_term = std::pow(config.decay - 0.3, 2);
-  double sum = 0;
-  for (std::size_t c = 0; c < kNumTrackingClasses; ++c) {
-    const double r = config.kalman.classes[c].noise.position;
-    s.classes[c] = 1.0 - std::pow(std::log(r / (0.2 * (c + 1))), 2) - decay_term;
-    sum += s.classes[c];
-  }
-  s.overall = sum / kNumTrackingClasses;
-  return s;
-}
-
-const std::vector<SearchKey> kKeys = {{"kalman.r_pos", true, true, 2.0, 0.02, 20.0},
-                                      {"decay", false, false, 0.05, 0.0, 0.5}};
+using testing::kalman_base;
+using testing::kKeys;
+using testing::objective;
+using testing::optimum_r_pos;
 
 BatchEvaluator counting(std::size_t& calls, std::size_t budget = 100000) {
   return [&calls, budget](const std::vector<tracking::TrackerConfig>& configs) {
@@ -72,7 +58,7 @@ TEST(NloptSearch, IsDeterministicStopsWhenTheBudgetIsSpentAndNeverEndsBelowTheSt
   tracking::set_parameter(top, "decay", "0.3");
   for (std::size_t c = 0; c < kNumTrackingClasses; ++c)
     tracking::set_parameter(top, "kalman.r_pos." + std::string(kClassNames[c]),
-                            std::to_string(0.2 * (c + 1)));
+                            std::to_string(optimum_r_pos(c)));
   std::size_t c4 = 0;
   const auto kept = nlopt_search(top, objective(top), kKeys, counting(c4), NloptMethod::sbplx, 200);
   EXPECT_EQ(tracking::to_json(kept.config), tracking::to_json(top));
