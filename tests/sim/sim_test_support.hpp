@@ -1,6 +1,7 @@
 #pragma once
 // Shared helpers of the simulator tests: a small simulated dataset in a fresh temporary directory.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,10 +13,11 @@
 
 namespace scoretrack::sim::testing {
 
+// Per process: ctest runs each test in a process of its own, two at a time, and a suite's tests share
+// its folder name (a name per suite alone let one test's set-up rewrite the files another was reading).
 inline std::filesystem::path fresh_dir(const std::string& name) {
   const auto dir =
-      std::filesystem::temp_directory_path() /
-      ("scoretrack_sim_" + name + "_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+      std::filesystem::temp_directory_path() / ("scoretrack_sim_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

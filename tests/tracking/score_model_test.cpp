@@ -1,6 +1,7 @@
 #include "scoretrack/tracking/score_model.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -69,7 +70,9 @@ TEST(ScoreModel, WritesTheModelBackAsItReadIt) {
 }
 
 std::string load_error(const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / "scoretrack_bad_score_model.json";
+  // One file per process: ctest runs the tests that call this in processes of their own at once.
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("scoretrack_bad_score_model_" + std::to_string(::getpid()) + ".json");
   {
     std::ofstream out(path);
     out << text;
