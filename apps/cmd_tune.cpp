@@ -14,6 +14,7 @@
 #include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/staging_directory.hpp"
+#include "scoretrack/tune/search_method.hpp"
 #include "scoretrack/tune/tune.hpp"
 #include "scoretrack/tune/tune_report.hpp"
 
@@ -48,7 +49,7 @@ void run_tune_command(TuneArgs& a) {
   o.inputs.gt_cache = a.cache.options();
   if (o.threads == 0) o.threads = std::max(1u, std::thread::hardware_concurrency());
   // Every parameter and output is checked before the inputs are read.
-  tune::check_search(o.search);
+  (void)tune::search_method(o.search, o.max_rounds);
   io::check_output_file(o.out, "--out");
   o.base_config = tune::load_tune_base(o.base);
   std::filesystem::path plot_script;
@@ -121,7 +122,7 @@ void add_tune_command(CLI::App& app) {
     if (cmd->count("--split") && !args->scenes.empty())
       throw ConfigError("tune: give either --split or --scenes, not both");
     // The NLopt searches have no rounds: --max-rounds would be ignored.
-    tune::check_search(args->options.search);
+    (void)tune::search_method(args->options.search, args->options.max_rounds);
     if (cmd->count("--max-rounds") && args->options.search != "coordinate")
       throw ConfigError("tune: --max-rounds bounds the coordinate search only, not --search " +
                         excerpt(args->options.search));

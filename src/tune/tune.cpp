@@ -8,21 +8,19 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
 #include "scoretrack/core/error.hpp"
-#include "scoretrack/core/excerpt.hpp"
 #include "scoretrack/core/interrupt.hpp"
 #include "scoretrack/core/threads.hpp"
 #include "scoretrack/eval/hota.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/json_parse.hpp"
 #include "scoretrack/sweep/input_fingerprint.hpp"
-#include "scoretrack/tune/nlopt_search.hpp"
+#include "scoretrack/tune/search_method.hpp"
 #include "scoretrack/tune/stats_prior.hpp"
 
 namespace scoretrack::tune {
@@ -183,12 +181,6 @@ std::filesystem::path state_file(const std::filesystem::path& out) {
   return std::filesystem::path(out.string() + ".tune-state.jsonl");
 }
 
-void check_search(const std::string& search) {
-  if (search != "coordinate" && !nlopt_method(search))
-    throw ConfigError("tune: --search must be coordinate, bobyqa, neldermead or sbplx, not '" +
-                      excerpt(search) + "'");
-}
-
 tracking::TrackerConfig load_tune_base(const std::string& name) {
   tracking::TrackerConfig base = tracking::load_config(name);
   if (base.tracker != tracking::TrackerKind::kalman || !base.per_class.empty() || base.fusion) {
@@ -201,7 +193,7 @@ tracking::TrackerConfig load_tune_base(const std::string& name) {
 
 TuneOutcome run_tune(const TuneOptions& o) {
   if (!(o.minutes > 0)) throw ConfigError("tune: --minutes must be positive");
-  check_search(o.search);
+  const SearchMethod search = search_method(o.search, o.max_rounds);
   tracking::TrackerConfig base = o.base_config ? *o.base_config : load_tune_base(o.base);
   // The state file is checked (a folder, a damaged line) before anything is loaded.
   io::check_output_file(state_file(o.out), "--out's state file");
@@ -284,24 +276,14 @@ TuneOutcome run_tune(const TuneOptions& o) {
       metric_name(o.metric), out.before.overall, o.base, out.prior.overall, from_prior ? "prior" : "base");
 
   spdlog::info("tune: stage 3/3, searching for {:.1f} min", std::max(0.0, budget - elapsed()) / 60.0);
-  const auto& start_config = from_prior ? prior : base;
-  const auto& start_score = from_prior ? out.prior : out.before;
-  const auto nlopt = nlopt_method(o.search);
-  const SearchResult found =
-      nlopt ? nlopt_search(start_config, start_score, kalman_search_keys(base), evaluate, *nlopt,
-                           std::numeric_limits<std::size_t>::max(),
-                           [&](const SearchProgress& p) {
-                             spdlog::info("tune: {}: {} configs tried, best {} {:.4f}, {:.1f} min left",
-                                          o.search, p.evaluations + 2, metric_name(o.metric), p.best_overall,
-                                          std::max(0.0, budget - elapsed()) / 60.0);
-                           })
-            : coordinate_search(start_config, start_score, kalman_search_keys(base), evaluate, o.max_rounds,
-                                [&](const SearchProgress& p) {
-                                  spdlog::info(
-                                      "tune: round {}, {}: {} configs tried, best {} {:.4f}, {:.1f} min left",
-                                      p.round + 1, p.key, p.evaluations + 2, metric_name(o.metric),
-                                      p.best_overall, std::max(0.0, budget - elapsed()) / 60.0);
-                                });
+  const SearchResult found = search(
+      from_prior ? prior : base, from_prior ? out.prior : out.before, kalman_search_keys(base), evaluate,
+      [&](const SearchProgress& p) {
+        // The coordinate search reports per key of a round; the NLopt methods have neither.
+        const std::string where = p.key.empty() ? o.search : fmt::format("round {}, {}", p.round + 1, p.key);
+        spdlog::info("tune: {}: {} configs tried, best {} {:.4f}, {:.1f} min left", where, p.evaluations + 2,
+                     metric_name(o.metric), p.best_overall, std::max(0.0, budget - elapsed()) / 60.0);
+      });
   out.config = found.config;
   out.after = found.score;
   out.evaluations = found.evaluations + 2;

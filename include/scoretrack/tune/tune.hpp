@@ -31,7 +31,7 @@ struct TuneOptions {
   unsigned threads = 2;               // configs evaluated at once
   bool ignore_extra_samples = false;  // detections outside the split or scenes: skipped, not an error
   std::size_t max_rounds = 12;        // of the coordinate search
-  // The search of stage 3: "coordinate" (coordinate_search.hpp) or an NLopt method (nlopt_search.hpp).
+  // The search of stage 3, by name (search_method.hpp).
   std::string search = "coordinate";
   std::filesystem::path out;         // TUNED.json
   std::filesystem::path report_dir;  // optional: detector_stats.json, tune_report.{json,md}
@@ -55,9 +55,6 @@ std::filesystem::path state_file(const std::filesystem::path& out);
 // The config `base` names, refused (ConfigError) unless it is a Kalman tracker config without per_class
 // entries or a fusion stage.
 tracking::TrackerConfig load_tune_base(const std::string& base);
-
-// ConfigError unless `search` is "coordinate", "bobyqa", "neldermead" or "sbplx".
-void check_search(const std::string& search);
 
 TuneOutcome run_tune(const TuneOptions& options);
 
