@@ -10,10 +10,7 @@
 namespace scoretrack::tune {
 namespace {
 
-using testing::kalman_base;
-using testing::kKeys;
-using testing::objective;
-using testing::optimum_r_pos;
+using namespace testing;  // the shared test objective (search_objective.hpp)
 
 TEST(CoordinateSearch, FindsEachClassesOwnOptimumOfASeparableObjective) {
   const auto base = kalman_base();

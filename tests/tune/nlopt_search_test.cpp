@@ -11,10 +11,7 @@
 namespace scoretrack::tune {
 namespace {
 
-using testing::kalman_base;
-using testing::kKeys;
-using testing::objective;
-using testing::optimum_r_pos;
+using namespace testing;  // the shared test objective (search_objective.hpp)
 
 BatchEvaluator counting(std::size_t& calls, std::size_t budget = 100000) {
   return [&calls, budget](const std::vector<tracking::TrackerConfig>& configs) {
