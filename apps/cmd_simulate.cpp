@@ -76,11 +76,6 @@ void add_simulate_command(CLI::App& app) {
       throw ConfigError("simulate: --detector and --detector-model shape the tracking detections, not --ois");
     // Checked before anything is written.
     (void)sim::apply_detector_profile({}, options->detector);
-    if (!options->detector_model.empty()) {
-      // A folder is named with its flag ("--detector-model d: is a folder, not a file") before it is read.
-      io::check_run_paths("simulate", {{"--detector-model", options->detector_model, io::PathRole::input}});
-      (void)sim::apply_detector_model_file({}, options->detector_model);
-    }
     if (!*ois && (noise->count() || drift->count()))
       throw ConfigError("simulate: --centroid-noise-scale and --odometry-drift need --ois");
     if (options->trainval) {
@@ -104,6 +99,8 @@ void add_simulate_command(CLI::App& app) {
                                       io::PathRole::output_folder,
                                       {"detections.json", "frames_meta.json", "camera_tracks.json",
                                        "ois_frames.json", "ois_ground_truth.json"}}});
+    // Read once its path has passed (a folder is named with its flag), still before anything is written.
+    if (!options->detector_model.empty()) (void)sim::apply_detector_model_file({}, options->detector_model);
     if (*ois) {
       persist::validate(*ois_options);
       std::filesystem::create_directories(options->out_dir);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <nlopt.hpp>
@@ -61,16 +62,19 @@ std::optional<tracking::TrackerConfig> config_at(tracking::TrackerConfig config,
   return config;
 }
 
-nlopt::algorithm algorithm_of(NloptMethod m) {
-  switch (m) {
-    case NloptMethod::bobyqa:
-      return nlopt::LN_BOBYQA;
-    case NloptMethod::neldermead:
-      return nlopt::LN_NELDERMEAD;
-    case NloptMethod::sbplx:
-      return nlopt::LN_SBPLX;
-  }
-  return nlopt::LN_BOBYQA;
+// The one table of the methods: their names (tune --search) and NLopt's algorithms.
+struct MethodEntry {
+  std::string_view name;
+  NloptMethod method;
+  nlopt::algorithm algorithm;
+};
+constexpr std::array<MethodEntry, 3> kMethods = {
+    {{"bobyqa", NloptMethod::bobyqa, nlopt::LN_BOBYQA},
+     {"neldermead", NloptMethod::neldermead, nlopt::LN_NELDERMEAD},
+     {"sbplx", NloptMethod::sbplx, nlopt::LN_SBPLX}}};
+
+const MethodEntry& entry_of(NloptMethod m) {
+  return *std::find_if(kMethods.begin(), kMethods.end(), [m](const MethodEntry& e) { return e.method == m; });
 }
 
 // What the objective shares with the search: the best config so far and why it stopped.
@@ -119,9 +123,8 @@ double objective(const std::vector<double>& x, std::vector<double>& /*gradient*/
 }  // namespace
 
 std::optional<NloptMethod> nlopt_method(std::string_view name) {
-  if (name == "bobyqa") return NloptMethod::bobyqa;
-  if (name == "neldermead") return NloptMethod::neldermead;
-  if (name == "sbplx") return NloptMethod::sbplx;
+  for (const auto& e : kMethods)
+    if (e.name == name) return e.method;
   return std::nullopt;
 }
 
@@ -145,11 +148,9 @@ SearchResult nlopt_search(const tracking::TrackerConfig& start, const Score& sta
       &start, &coords, &x0, &evaluate, &progress, nullptr, SearchResult{start, start_score, 0, 0, false},
       nullptr};
   if (coords.empty() || max_evaluations == 0) return o.best;
-  const char* name = method == NloptMethod::bobyqa       ? "bobyqa"
-                     : method == NloptMethod::neldermead ? "neldermead"
-                                                         : "sbplx";
+  const std::string_view name = entry_of(method).name;
   try {
-    nlopt::opt opt(algorithm_of(method), n);
+    nlopt::opt opt(entry_of(method).algorithm, n);
     o.opt = &opt;
     opt.set_min_objective(objective, &o);
     opt.set_lower_bounds(lower);
