@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scoretrack/core/error.hpp"
+#include "scoretrack/core/input_file.hpp"
 #include "scoretrack/core/presets.hpp"
 #include "scoretrack/io/atomic_file.hpp"
 #include "scoretrack/io/json_parse.hpp"
@@ -84,10 +85,9 @@ std::optional<nlohmann::ordered_json> read_input_fingerprint(const std::filesyst
   const auto path = dir / kInputsFile;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return std::nullopt;
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), "", "cannot open");
+  const std::string text = read_input_file(path);  // a folder of that name is named as one
   try {
-    auto j = io::parse_json<nlohmann::ordered_json>(in, path.string(), io::JsonKind::input);
+    auto j = io::parse_json<nlohmann::ordered_json>(text, path.string(), io::JsonKind::input);
     if (!j.is_object()) throw InputError(path.string(), "", "expected an object");
     return j;
   } catch (const nlohmann::json::parse_error& e) {

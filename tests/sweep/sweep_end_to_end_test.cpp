@@ -630,6 +630,17 @@ TEST(SweepInputs, AFingerprintWithAKeyGivenTwiceIsRefusedNamingTheFile) {
   EXPECT_EQ(read_bytes(out / kResultsJsonl), before);
 }
 
+TEST(SweepInputs, AFolderWhereTheFingerprintShouldBeIsNamedAsOne) {
+  const auto out = fresh_dir("fp_folder") / "sw";
+  std::filesystem::create_directories(out / kInputsFile);
+  const auto r = run_cli("sweep " + fingerprint::flags_with(simulated_data() / "detections.json") +
+                         " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find((out / kInputsFile).string() + ": is a folder, not a file"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out / kResultsJsonl));
+}
+
 TEST(SweepInputs, AFolderWithRowsButNoFingerprintIsRefusedSayingHowToProceed) {
   const auto dir = fresh_dir("fp_old");
   const auto out = dir / "sw";
